@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(deltaseek VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(DELTASEEK_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(DELTASEEK_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(DELTASEEK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(DELTASEEK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# One library: the engine (engine/src) and the kernels (kernels/). Files are
+# picked up by folder, so the layout is the build description.
+file(GLOB_RECURSE deltaseek_sources CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/engine/src/*.cpp
+  ${PROJECT_SOURCE_DIR}/kernels/cpu/*.cpp
+  ${PROJECT_SOURCE_DIR}/kernels/reference/*.cpp)
+add_library(deltaseek ${deltaseek_sources})
+target_include_directories(deltaseek
+  PUBLIC ${PROJECT_SOURCE_DIR}/engine/include ${PROJECT_SOURCE_DIR}/kernels/include
+  PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${PROJECT_SOURCE_DIR}/kernels)
+target_link_libraries(deltaseek
+  PUBLIC Eigen3::Eigen
+  PRIVATE embree OpenMP::OpenMP_CXX yaml-cpp nlohmann_json::nlohmann_json assimp::assimp)
+target_compile_definitions(deltaseek PUBLIC
+  DELTASEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+file(GLOB deltaseek_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/deltaseek/*.cpp)
+add_executable(deltaseek_cli ${deltaseek_cli_sources})
+set_target_properties(deltaseek_cli PROPERTIES OUTPUT_NAME deltaseek)
+target_link_libraries(deltaseek_cli PRIVATE deltaseek CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+if(DELTASEEK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(DELTASEEK_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

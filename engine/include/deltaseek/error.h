@@ -1,0 +1,26 @@
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace deltaseek {
+
+// Bad input (a YAML or IFC file, a robot description, a command-line value).
+// what() reads "FILE:LINE: message" (or "FILE: message" when no line is known),
+// ready to print as one line. Lines are 1-based.
+class InputError : public std::runtime_error {
+public:
+    InputError(std::string file, int line, const std::string& message);
+    InputError(std::string file, const std::string& message);
+
+    const std::string& file() const { return file_; }
+    int line() const { return line_; }  // 0 when unknown
+    const std::string& message() const { return message_; }
+
+private:
+    std::string file_;
+    int line_ = 0;
+    std::string message_;
+};
+
+}  // namespace deltaseek

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs the Debian packages deltaseek builds against, only those missing.
+# Safe to run again; used by both README commands and by .ci/run.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libembree-dev libeigen3-dev libassimp-dev
+  libgtest-dev libbenchmark-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+
+echo "bootstrap: installing ${missing[*]}" >&2
+sudo_cmd=()
+if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
