@@ -41,7 +41,8 @@ target_link_libraries(deltaseek
   PUBLIC Eigen3::Eigen
   PRIVATE embree OpenMP::OpenMP_CXX yaml-cpp nlohmann_json::nlohmann_json assimp::assimp)
 target_compile_definitions(deltaseek PUBLIC
-  DELTASEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  DELTASEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DELTASEEK_VERSION="${PROJECT_VERSION}")
 
 file(GLOB deltaseek_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/deltaseek/*.cpp)
 add_executable(deltaseek_cli ${deltaseek_cli_sources})

@@ -1,0 +1,45 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "deltaseek/scene.h"
+
+namespace deltaseek {
+
+struct CandidateOptions {
+    double spacing = 1.0;  // grid step, metres
+    int yaws = 4;          // equally spaced headings; 4 gives 0, pi/2, pi, -pi/2
+    double grid_margin = 1.0;       // grid spans element centres +- this
+    double inflation = 0.606;       // robot circumscribed radius, metres
+    std::optional<std::array<double, 4>> room;  // x0 y0 x1 y1, inclusive
+    Eigen::Vector2d start_hint{0.0, 0.0};       // start = nearest position
+};
+
+struct BasePose {
+    Eigen::Vector2d xy = Eigen::Vector2d::Zero();
+    double yaw = 0.0;
+    int position = 0;  // index into CandidateSet::positions
+    int yaw_index = 0;
+};
+
+// Candidate base poses (reference-model §4), in the reference order: positions
+// x-major then y, then yaw 0, pi/2, pi, -pi/2 (for 4 yaws).
+struct CandidateSet {
+    Eigen::Vector2d grid_origin = Eigen::Vector2d::Zero();
+    std::vector<Eigen::Vector2d> positions;
+    std::vector<BasePose> base_poses;  // positions.size() * yaws
+    int start_position = -1;           // index into positions; -1 when none
+    Eigen::Vector2d start() const;
+};
+
+// The headings of `count` equally spaced yaws in the reference order and values:
+// for 4, {0, 1.5707963, 3.1415927, -1.5707963}.
+std::vector<double> candidate_yaws(int count);
+
+CandidateSet generate_candidates(const Scene& nominal, const CandidateOptions& options);
+
+}  // namespace deltaseek

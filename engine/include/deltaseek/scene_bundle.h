@@ -1,0 +1,44 @@
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "deltaseek/scenario.h"
+#include "deltaseek/scene.h"
+
+namespace deltaseek {
+
+// Study defaults a scene folder carries, so commands need no flags.
+struct StudyDefaults {
+    std::optional<std::array<double, 4>> room;  // candidate-pose rectangle x0 y0 x1 y1
+    std::optional<Eigen::Vector2d> start;       // start = nearest candidate position
+    double budget = 25.0;                       // route budget, metres
+};
+
+// A nominal scene, its change scenario, the actual scene, and where they came from.
+struct SceneBundle {
+    std::string name;
+    Scene nominal;
+    Scenario scenario;
+    Scene actual;
+    StudyDefaults defaults;
+    std::string robot_path;  // empty: the shipped default robot
+};
+
+// Reads a scene folder: DIR/scene.yaml names the manifest, the scenario, the robot
+// and the study defaults (paths relative to DIR).
+SceneBundle load_scene_folder(const std::string& dir);
+
+// A manifest and an optional scenario given directly: no room (every free grid
+// position of the scene), start at the scene's centre.
+SceneBundle load_scene_files(const std::string& manifest, const std::string& scenario);
+
+// The shipped data folder: $DELTASEEK_DATA_DIR, else the source tree's scenes/.
+std::string shipped_scenes_dir();
+std::string default_scene_dir();   // shipped_scenes_dir()/hall_b
+std::string default_robot_path();  // shipped_scenes_dir()/robots/husky_a300_ur5e.yaml
+
+}  // namespace deltaseek

@@ -1,0 +1,64 @@
+#pragma once
+
+// Typed, located access to yaml-cpp nodes: every failure throws InputError with
+// the file and the 1-based line of the offending node (yaml-cpp's Mark is 0-based).
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
+
+#include "deltaseek/error.h"
+
+namespace deltaseek::yaml {
+
+// Loads and parses a file; missing file and syntax errors become InputError.
+YAML::Node load_file(const std::string& path);
+
+class Fields {
+public:
+    Fields(std::string file, YAML::Node node, std::string context);
+
+    const std::string& file() const { return file_; }
+    const YAML::Node& node() const { return node_; }
+    int line() const { return line_of(node_); }
+
+    static int line_of(const YAML::Node& node);
+
+    // The map child `key`, or a located error naming it when absent.
+    YAML::Node required(const std::string& key) const;
+    bool has(const std::string& key) const;
+
+    Fields map(const std::string& key) const;  // required child that must be a map
+    std::optional<Fields> optional_map(const std::string& key) const;
+    std::vector<Fields> list_of_maps(const std::string& key) const;
+
+    std::string string(const std::string& key) const;
+    std::string string_or(const std::string& key, const std::string& fallback) const;
+    double number(const std::string& key) const;
+    double number_or(const std::string& key, double fallback) const;
+    double positive(const std::string& key) const;
+    int integer(const std::string& key) const;
+    int integer_or(const std::string& key, int fallback) const;
+    bool boolean_or(const std::string& key, bool fallback) const;
+    Eigen::VectorXd numbers(const std::string& key, int count) const;
+    // A list node of exactly `count` finite numbers; `what` names it in messages.
+    Eigen::VectorXd numbers_of(const YAML::Node& value, int count, const std::string& what) const;
+    Eigen::Vector3d vector3(const std::string& key) const;
+    Eigen::Vector3d vector3_or(const std::string& key, const Eigen::Vector3d& fallback) const;
+
+    [[noreturn]] void fail(const std::string& message) const;
+    [[noreturn]] void fail_at(const YAML::Node& node, const std::string& message) const;
+
+private:
+    double to_number(const YAML::Node& value, const std::string& what) const;
+
+    std::string file_;
+    YAML::Node node_;
+    std::string context_;  // "element 'rack_A'": prefixes every message
+};
+
+}  // namespace deltaseek::yaml

@@ -1,0 +1,92 @@
+#include "deltaseek/candidate_poses.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include "deltaseek/footprint.h"
+
+namespace deltaseek {
+namespace {
+
+// reference-model §4: grid bounds are inclusive within this tolerance.
+constexpr double kGridTolerance = 1e-9;
+
+// The reference writes headings rounded to 1e-7 rad (1.5707963, 3.1415927).
+double round_heading(double yaw) { return std::round(yaw * 1e7) / 1e7; }
+
+bool in_room(const Eigen::Vector2d& p, const std::array<double, 4>& room) {
+    return p.x() >= room[0] && p.x() <= room[2] && p.y() >= room[1] && p.y() <= room[3];
+}
+
+}  // namespace
+
+Eigen::Vector2d CandidateSet::start() const {
+    if (start_position < 0) return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    return positions[start_position];
+}
+
+std::vector<double> candidate_yaws(int count) {
+    if (count < 1) throw std::invalid_argument("candidate_yaws: count must be >= 1");
+    std::vector<double> yaws;
+    for (int k = 0; k < count; ++k) {
+        double yaw = 2.0 * std::numbers::pi * k / count;
+        if (yaw > std::numbers::pi + 1e-12) yaw -= 2.0 * std::numbers::pi;
+        yaws.push_back(round_heading(yaw));
+    }
+    return yaws;
+}
+
+CandidateSet generate_candidates(const Scene& nominal, const CandidateOptions& options) {
+    if (!(options.spacing > 0.0)) throw std::invalid_argument("spacing must be > 0");
+    CandidateSet set;
+    if (nominal.elements.empty()) return set;
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d hi = -lo;
+    for (const Element& e : nominal.elements) {
+        lo = lo.cwiseMin(e.pose.xyz.head<2>());
+        hi = hi.cwiseMax(e.pose.xyz.head<2>());
+    }
+    lo.array() -= options.grid_margin;
+    hi.array() += options.grid_margin;
+    set.grid_origin = lo;
+
+    std::vector<const Element*> blocking;
+    for (const Element& e : nominal.elements) {
+        if (blocks_driving(e)) blocking.push_back(&e);
+    }
+    const int nx = static_cast<int>(std::floor((hi.x() - lo.x()) / options.spacing + kGridTolerance));
+    const int ny = static_cast<int>(std::floor((hi.y() - lo.y()) / options.spacing + kGridTolerance));
+    for (int i = 0; i <= nx; ++i) {
+        for (int j = 0; j <= ny; ++j) {
+            const Eigen::Vector2d p(lo.x() + i * options.spacing, lo.y() + j * options.spacing);
+            const bool blocked = std::any_of(blocking.begin(), blocking.end(), [&](const Element* e) {
+                return is_in_inflated_footprint(*e, p, options.inflation);
+            });
+            if (blocked) continue;
+            if (options.room && !in_room(p, *options.room)) continue;
+            set.positions.push_back(p);
+        }
+    }
+
+    const std::vector<double> yaws = candidate_yaws(options.yaws);
+    for (int p = 0; p < static_cast<int>(set.positions.size()); ++p) {
+        for (int k = 0; k < static_cast<int>(yaws.size()); ++k) {
+            set.base_poses.push_back({set.positions[p], yaws[k], p, k});
+        }
+    }
+
+    double best = std::numeric_limits<double>::infinity();
+    for (int p = 0; p < static_cast<int>(set.positions.size()); ++p) {
+        const double d = (set.positions[p] - options.start_hint).norm();
+        if (d < best) {  // strict: ties keep the first position in grid order
+            best = d;
+            set.start_position = p;
+        }
+    }
+    return set;
+}
+
+}  // namespace deltaseek

@@ -1,0 +1,62 @@
+#include "scene/element_yaml.h"
+
+namespace deltaseek {
+namespace {
+
+Geometry parse_geometry(const yaml::Fields& fields) {
+    Geometry geometry;
+    const std::string type = fields.string("type");
+    if (type == "box") {
+        geometry.type = GeometryType::kBox;
+    } else if (type == "cylinder") {
+        geometry.type = GeometryType::kCylinder;
+        geometry.radius = fields.positive("radius");
+        geometry.length = fields.positive("length");
+        return geometry;
+    } else if (type == "sphere") {
+        geometry.type = GeometryType::kSphere;
+        geometry.radius = fields.positive("radius");
+        return geometry;
+    } else if (type == "mesh") {
+        geometry.type = GeometryType::kMesh;
+        geometry.mesh_file = fields.string("file");
+    } else {
+        fields.fail_at(fields.required("type"), "unknown geometry type '" + type +
+                                                    "' (expected box, cylinder, sphere "
+                                                    "or mesh)");
+    }
+    geometry.size = fields.vector3("size");
+    for (int i = 0; i < 3; ++i) {
+        if (geometry.size[i] <= 0.0) {
+            fields.fail_at(fields.required("size"),
+                           "size needs 3 positive numbers, got [" +
+                               std::to_string(geometry.size[0]) + ", " +
+                               std::to_string(geometry.size[1]) + ", " +
+                               std::to_string(geometry.size[2]) + "]");
+        }
+    }
+    return geometry;
+}
+
+}  // namespace
+
+Element parse_element(const yaml::Fields& fields) {
+    Element element;
+    element.id = fields.string("id");
+    const yaml::Fields located(fields.file(), fields.node(), "element '" + element.id + "'");
+    element.line = located.line();
+    element.ifc_class = located.string_or("ifc_class", "");
+    element.name = located.string_or("name", "");
+    const yaml::Fields pose = located.map("pose");
+    element.pose.xyz = pose.vector3("xyz");
+    element.pose.rpy = pose.vector3_or("rpy", Eigen::Vector3d::Zero());
+    element.geometry = parse_geometry(located.map("geometry"));
+    if (const auto material = located.optional_map("material")) {
+        if (material->has("rgba")) element.rgba = material->numbers("rgba", 4);
+    }
+    element.is_static = located.boolean_or("static", true);
+    element.collision = located.boolean_or("collision", true);
+    return element;
+}
+
+}  // namespace deltaseek

@@ -1,0 +1,11 @@
+#pragma once
+
+#include "deltaseek/scene.h"
+#include "io/yaml_fields_yaml.h"
+
+namespace deltaseek {
+
+// One element map of a manifest or of an `unexpected` change.
+Element parse_element(const yaml::Fields& fields);
+
+}  // namespace deltaseek

@@ -1,0 +1,24 @@
+#include "deltaseek/error.h"
+
+namespace deltaseek {
+namespace {
+
+std::string located(const std::string& file, int line, const std::string& message) {
+    std::string where;
+    where.append(file.empty() ? "<input>" : file.c_str());
+    if (line > 0) where.append(":").append(std::to_string(line));
+    return where.append(": ").append(message);
+}
+
+}  // namespace
+
+InputError::InputError(std::string file, int line, const std::string& message)
+    : std::runtime_error(located(file, line, message)),
+      file_(std::move(file)),
+      line_(line),
+      message_(message) {}
+
+InputError::InputError(std::string file, const std::string& message)
+    : InputError(std::move(file), 0, message) {}
+
+}  // namespace deltaseek

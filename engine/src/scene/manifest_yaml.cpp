@@ -1,0 +1,68 @@
+#include <filesystem>
+#include <unordered_map>
+
+#include "deltaseek/manifest.h"
+#include "io/yaml_fields_yaml.h"
+#include "scene/element_yaml.h"
+
+namespace deltaseek {
+namespace {
+
+SceneSource parse_source(const yaml::Fields& fields) {
+    SceneSource source;
+    source.type = fields.string_or("type", "");
+    source.file = fields.string_or("file", "");
+    source.ifc_schema = fields.string_or("ifc_schema", "");
+    source.units = fields.string_or("units", "metre");
+    source.geometry_approximation = fields.string_or("geometry_approximation", "");
+    source.origin_offset = fields.vector3_or("origin_offset", Eigen::Vector3d::Zero());
+    source.skipped_degenerate_products = fields.integer_or("skipped_degenerate_products", 0);
+    source.notes = fields.string_or("notes", fields.string_or("fitout_note", ""));
+    if (const auto room = fields.optional_map("room")) {
+        SceneRoom r;
+        r.id = room->string_or("id", "");
+        const Eigen::VectorXd bounds = room->numbers("bounds", 4);
+        const Eigen::VectorXd z = room->numbers("z_range", 2);
+        for (int i = 0; i < 4; ++i) r.bounds[i] = bounds[i];
+        r.z_range = {z[0], z[1]};
+        r.parent_elements = room->integer_or("parent_elements", 0);
+        source.room = r;
+    }
+    return source;
+}
+
+}  // namespace
+
+Scene load_manifest(const std::string& path) {
+    const yaml::Fields root(path, yaml::load_file(path), "");
+    Scene scene;
+    scene.path = path;
+    scene.schema_version = root.integer("schema_version");
+    if (scene.schema_version != 1) {
+        root.fail_at(root.required("schema_version"),
+                     "unknown schema_version " + std::to_string(scene.schema_version) +
+                         " (this deltaseek reads version 1)");
+    }
+    if (const auto source = root.optional_map("source")) scene.source = parse_source(*source);
+    if (const auto world = root.optional_map("world")) {
+        scene.world_name = world->string_or("name", "");
+        scene.frame_id = world->string_or("frame_id", "world");
+    }
+    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+    std::unordered_map<std::string, int> first_line;
+    for (const yaml::Fields& item : root.list_of_maps("elements")) {
+        Element element = parse_element(item);
+        if (const auto [it, inserted] = first_line.emplace(element.id, element.line);
+            !inserted) {
+            item.fail("duplicate element id '" + element.id + "' (first at line " +
+                      std::to_string(it->second) + ")");
+        }
+        if (element.geometry.type == GeometryType::kMesh) {
+            element.geometry.mesh_file = (folder / element.geometry.mesh_file).string();
+        }
+        scene.elements.push_back(std::move(element));
+    }
+    return scene;
+}
+
+}  // namespace deltaseek

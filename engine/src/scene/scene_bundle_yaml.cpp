@@ -1,0 +1,76 @@
+#include <cstdlib>
+#include <filesystem>
+
+#include "deltaseek/manifest.h"
+#include "deltaseek/scene_bundle.h"
+#include "io/yaml_fields_yaml.h"
+
+namespace deltaseek {
+namespace {
+
+namespace fs = std::filesystem;
+
+Eigen::Vector2d scene_centre(const Scene& scene) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (const Element& e : scene.elements) sum += e.pose.xyz.head<2>();
+    return scene.elements.empty() ? sum : sum / static_cast<double>(scene.elements.size());
+}
+
+}  // namespace
+
+std::string shipped_scenes_dir() {
+    if (const char* dir = std::getenv("DELTASEEK_DATA_DIR"); dir != nullptr && *dir) {
+        return dir;
+    }
+    return std::string(DELTASEEK_SOURCE_DIR) + "/scenes";
+}
+
+std::string default_scene_dir() { return shipped_scenes_dir() + "/hall_b"; }
+
+std::string default_robot_path() {
+    return shipped_scenes_dir() + "/robots/husky_a300_ur5e.yaml";
+}
+
+SceneBundle load_scene_files(const std::string& manifest, const std::string& scenario) {
+    SceneBundle bundle;
+    bundle.nominal = load_manifest(manifest);
+    bundle.name = fs::path(manifest).stem().string();
+    if (!scenario.empty()) bundle.scenario = load_scenario(scenario, bundle.nominal);
+    bundle.actual = apply_scenario(bundle.nominal, bundle.scenario);
+    bundle.defaults.start = scene_centre(bundle.nominal);
+    return bundle;
+}
+
+SceneBundle load_scene_folder(const std::string& dir) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) throw InputError(dir, "scene folder not found");
+    const std::string path = (fs::path(dir) / "scene.yaml").string();
+    const yaml::Fields root(path, yaml::load_file(path), "");
+    if (root.integer("schema_version") != 1) {
+        root.fail_at(root.required("schema_version"),
+                     "unknown schema_version " +
+                         std::to_string(root.integer("schema_version")) +
+                         " (this deltaseek reads version 1)");
+    }
+    const auto relative = [&](const std::string& key) {
+        return (fs::path(dir) / root.string(key)).lexically_normal().string();
+    };
+    SceneBundle bundle =
+        load_scene_files(relative("manifest"), root.has("scenario") ? relative("scenario") : "");
+    bundle.name = root.string_or("name", fs::path(dir).filename().string());
+    if (root.has("robot")) bundle.robot_path = relative("robot");
+    if (const auto study = root.optional_map("study")) {
+        if (study->has("room")) {
+            const Eigen::VectorXd room = study->numbers("room", 4);
+            if (room[0] >= room[2] || room[1] >= room[3]) {
+                study->fail_at(study->required("room"), "room needs x0 < x1 and y0 < y1");
+            }
+            bundle.defaults.room = std::array<double, 4>{room[0], room[1], room[2], room[3]};
+        }
+        if (study->has("start")) bundle.defaults.start = study->numbers("start", 2);
+        if (study->has("budget")) bundle.defaults.budget = study->positive("budget");
+    }
+    return bundle;
+}
+
+}  // namespace deltaseek

@@ -1,0 +1,41 @@
+// deltaseek: visibility and drivable-distance engine for inspecting changes on a
+// construction site. This file only dispatches to the commands and turns errors
+// into exit codes: 0 ok, 2 bad input, 1 anything else.
+#include <cstdio>
+#include <exception>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <deltaseek/deltaseek.h>
+
+#include "command_registry.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{
+        "deltaseek: which sensor poses of a mobile manipulator can see each change in a "
+        "building, and what it costs to drive there.\n"
+        "Without scene arguments every command uses the shipped Hall B scene and the "
+        "Husky A300 + UR5e robot."};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", DELTASEEK_VERSION);
+    deltaseek::cli::add_registered_commands(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return 2;
+    } catch (const deltaseek::InputError& e) {
+        std::cerr << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "deltaseek: error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}

@@ -1,0 +1,83 @@
+#include "scene_options.h"
+
+#include <iostream>
+
+namespace deltaseek::cli {
+
+void add_scene_options(CLI::App& command, SceneOptions& options) {
+    auto* manifest = command.add_option("--manifest", options.manifest,
+                                        "Scene manifest YAML (schema_version 1). Default: "
+                                        "the shipped Hall B scene")
+                         ->check(CLI::ExistingFile);
+    command.add_option("--scenario", options.scenario,
+                       "Change scenario YAML applied to --manifest (deviations[])")
+        ->check(CLI::ExistingFile)
+        ->needs(manifest);
+    command.add_option("--scene", options.scene_dir,
+                       "Scene folder holding scene.yaml (manifest, scenario, robot, study "
+                       "defaults)")
+        ->excludes(manifest);
+    command.add_option("--robot", options.robot,
+                       "Robot description YAML. Default: the scene's robot, else "
+                       "scenes/robots/husky_a300_ur5e.yaml");
+}
+
+void add_candidate_options(CLI::App& command, SceneOptions& options) {
+    command.add_option("--spacing", options.spacing, "Candidate grid step, metres")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    command.add_option("--yaws", options.yaws, "Equally spaced base headings per position")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 360));
+    command.add_option("--room", options.room,
+                       "Candidate-pose rectangle X0 Y0 X1 Y1, metres. Default: the scene's "
+                       "(Hall B: 2.9 -6.2 9.9 6.3); a --manifest without it uses every "
+                       "free grid position")
+        ->expected(4);
+}
+
+void add_output_options(CLI::App& command, SceneOptions& options) {
+    command.add_flag("--json", options.json, "Print the machine-readable JSON document");
+}
+
+Inputs load_inputs(const SceneOptions& options) {
+    Inputs inputs;
+    if (!options.manifest.empty()) {
+        inputs.scene = load_scene_files(options.manifest, options.scenario);
+    } else {
+        inputs.scene = load_scene_folder(options.scene_dir.empty() ? default_scene_dir()
+                                                                    : options.scene_dir);
+    }
+    std::string robot = options.robot;
+    if (robot.empty()) robot = inputs.scene.robot_path;
+    if (robot.empty()) robot = default_robot_path();
+    inputs.robot = load_robot(robot);
+    return inputs;
+}
+
+CandidateOptions candidate_options(const SceneOptions& options, const Inputs& inputs) {
+    CandidateOptions candidates;
+    candidates.spacing = options.spacing;
+    candidates.yaws = options.yaws;
+    candidates.inflation = inputs.robot.circumscribed_radius;
+    candidates.room = inputs.scene.defaults.room;
+    if (options.room.size() == 4) {
+        if (options.room[0] >= options.room[2] || options.room[1] >= options.room[3]) {
+            throw InputError("--room", "needs X0 < X1 and Y0 < Y1");
+        }
+        candidates.room = std::array<double, 4>{options.room[0], options.room[1],
+                                                options.room[2], options.room[3]};
+    }
+    if (inputs.scene.defaults.start) candidates.start_hint = *inputs.scene.defaults.start;
+    return candidates;
+}
+
+void emit(const SceneOptions& options, const std::string& text) {
+    if (options.out.empty()) {
+        std::cout << text;
+    } else {
+        write_file_atomically(options.out, text);
+    }
+}
+
+}  // namespace deltaseek::cli

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <deltaseek/deltaseek.h>
+
+namespace deltaseek::cli {
+
+// The scene, robot and candidate-pose options shared by the commands.
+struct SceneOptions {
+    std::string manifest;
+    std::string scenario;
+    std::string scene_dir;
+    std::string robot;
+    double spacing = 1.0;
+    int yaws = 4;
+    std::vector<double> room;  // empty: the scene's default
+    bool json = false;
+    std::string out;  // --out FILE where a command writes one document
+};
+
+void add_scene_options(CLI::App& command, SceneOptions& options);
+void add_candidate_options(CLI::App& command, SceneOptions& options);
+void add_output_options(CLI::App& command, SceneOptions& options);
+
+struct Inputs {
+    SceneBundle scene;
+    Robot robot;
+};
+
+// Loads what the options name: the shipped Hall B scene and robot by default.
+Inputs load_inputs(const SceneOptions& options);
+
+CandidateOptions candidate_options(const SceneOptions& options, const Inputs& inputs);
+
+// Prints a document to stdout, or writes it atomically to options.out.
+void emit(const SceneOptions& options, const std::string& text);
+
+}  // namespace deltaseek::cli
