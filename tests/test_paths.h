@@ -11,3 +11,18 @@ std::string shared_reference_dir();  // ../shared/reference/deltaseek beside the
 std::string cli_path();              // the built deltaseek binary
 
 }  // namespace deltaseek::test
+
+namespace deltaseek::test {
+
+// Writes `content` to a fresh file under the test temp folder and returns its path.
+std::string write_temp_file(const std::string& name, const std::string& content);
+
+// Runs a shell command, returning its exit status and capturing stdout and stderr.
+struct CommandResult {
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+CommandResult run_command(const std::string& command_line);
+
+}  // namespace deltaseek::test

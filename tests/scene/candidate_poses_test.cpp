@@ -1,0 +1,114 @@
+#include "deltaseek/candidate_poses.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "deltaseek/footprint.h"
+#include "deltaseek/scene_bundle.h"
+#include "deltaseek/sensor_poses.h"
+#include "test_paths.h"
+
+namespace deltaseek {
+namespace {
+
+const SceneBundle& hall_b() {
+    static const SceneBundle bundle = load_scene_folder(test::hall_b_dir());
+    return bundle;
+}
+
+CandidateOptions hall_b_options() {
+    CandidateOptions options;
+    options.room = hall_b().defaults.room;
+    options.start_hint = *hall_b().defaults.start;
+    return options;
+}
+
+TEST(CandidatePoses, HallBReferenceCounts) {
+    const CandidateSet set = generate_candidates(hall_b().nominal, hall_b_options());
+    EXPECT_NEAR(set.grid_origin.x(), 1.796055, 1e-9);
+    EXPECT_NEAR(set.grid_origin.y(), -7.318793, 1e-9);
+    EXPECT_EQ(set.positions.size(), 60u);
+    EXPECT_EQ(set.base_poses.size(), 240u);
+    EXPECT_NEAR(set.start().x(), 6.796, 5e-4);
+    EXPECT_NEAR(set.start().y(), 4.681, 5e-4);
+    const Robot robot = load_robot(test::robot_path());
+    EXPECT_EQ(chassis_poses(set, robot).size(), 240u);
+    EXPECT_EQ(wrist_poses(set, robot).size(), 1200u);
+}
+
+TEST(CandidatePoses, ReferenceOrderXMajorThenYThenYaw) {
+    const CandidateSet set = generate_candidates(hall_b().nominal, hall_b_options());
+    for (std::size_t i = 1; i < set.positions.size(); ++i) {
+        const auto& a = set.positions[i - 1];
+        const auto& b = set.positions[i];
+        EXPECT_TRUE(a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()));
+    }
+    EXPECT_EQ(set.base_poses[0].yaw, 0.0);
+    EXPECT_EQ(set.base_poses[1].yaw, 1.5707963);
+    EXPECT_EQ(set.base_poses[2].yaw, 3.1415927);
+    EXPECT_EQ(set.base_poses[3].yaw, -1.5707963);
+}
+
+TEST(CandidatePoses, NoPositionInsideAnInflatedFootprint) {
+    const CandidateSet set = generate_candidates(hall_b().nominal, hall_b_options());
+    for (const auto& p : set.positions) {
+        for (const Element& e : hall_b().nominal.elements) {
+            if (blocks_driving(e)) {
+                EXPECT_FALSE(is_in_inflated_footprint(e, p, 0.606)) << e.id;
+            }
+        }
+        EXPECT_GE(p.x(), 2.9);
+        EXPECT_LE(p.y(), 6.3);
+    }
+}
+
+TEST(CandidatePoses, SpacingYawsAndRoomOptions) {
+    CandidateOptions options = hall_b_options();
+    options.spacing = 0.5;
+    options.yaws = 16;
+    const CandidateSet dense = generate_candidates(hall_b().nominal, options);
+    EXPECT_GT(dense.positions.size(), 3 * 60u);
+    EXPECT_EQ(dense.base_poses.size(), dense.positions.size() * 16);
+    options = hall_b_options();
+    options.room.reset();
+    const CandidateSet whole = generate_candidates(hall_b().nominal, options);
+    EXPECT_GE(whole.positions.size(), 60u);
+}
+
+TEST(CandidatePoses, YawsAreEquallySpacedAndWrapped) {
+    const std::vector<double> yaws = candidate_yaws(8);
+    ASSERT_EQ(yaws.size(), 8u);
+    for (double yaw : yaws) {
+        EXPECT_GT(yaw, -std::numbers::pi);
+        EXPECT_LE(yaw, std::numbers::pi + 1e-7);
+    }
+    EXPECT_NEAR(yaws[1], std::numbers::pi / 4, 1e-7);
+    EXPECT_NEAR(yaws[7], -std::numbers::pi / 4, 1e-7);
+}
+
+// Hand-worked: one 1 x 1 m column at the origin; grid from -1 to 1 m; only points
+// farther than 0.5 + 0.606 from it on some axis survive: the 8 ring points minus
+// none (|1| > 1.106 is false), so every ring point is blocked except none.
+TEST(CandidatePoses, HandWorkedSingleColumn) {
+    Scene scene;
+    Element column;
+    column.id = "c";
+    column.pose.xyz = {0, 0, 1};
+    column.geometry.size = {1, 1, 2};
+    Element marker;  // low slab far away widens the grid, does not block
+    marker.id = "m";
+    marker.pose.xyz = {3, 0, 0.05};
+    marker.geometry.size = {0.1, 0.1, 0.1};
+    scene.elements = {column, marker};
+    CandidateOptions options;
+    options.start_hint = {4, 0};
+    const CandidateSet set = generate_candidates(scene, options);
+    // x in {-1, 0, 1, 2, 3, 4}, y in {-1, 0, 1}; |x| <= 1.106 and |y| <= 1.106 blocked.
+    EXPECT_EQ(set.positions.size(), 9u);
+    EXPECT_EQ(set.start(), Eigen::Vector2d(4, 0));
+}
+
+}  // namespace
+}  // namespace deltaseek

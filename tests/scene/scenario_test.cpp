@@ -1,0 +1,135 @@
+#include "deltaseek/scenario.h"
+
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "deltaseek/error.h"
+#include "deltaseek/manifest.h"
+#include "test_paths.h"
+
+namespace deltaseek {
+namespace {
+
+constexpr const char* kNominal = R"(schema_version: 1
+elements:
+  - id: wall
+    pose: {xyz: [0, 0, 1]}
+    geometry: {type: box, size: [4, 0.2, 2]}
+  - id: column
+    pose: {xyz: [2, 2, 1], rpy: [0, 0, 0.5]}
+    geometry: {type: box, size: [0.4, 0.4, 2]}
+  - id: beam
+    pose: {xyz: [0, 2, 2.5]}
+    geometry: {type: box, size: [3, 0.3, 0.3]}
+  - id: duct
+    pose: {xyz: [1, -2, 2.4]}
+    geometry: {type: box, size: [2, 0.5, 0.4]}
+)";
+
+const Scene& nominal() {
+    static const Scene scene = load_manifest(test::write_temp_file("nominal5.yaml", kNominal));
+    return scene;
+}
+
+TEST(Scenario, AllFiveOperations) {
+    const std::string path = test::write_temp_file("five.yaml", R"(scenario: {id: five, seed: 3}
+deviations:
+  - {id: c1, type: displaced, target: wall, translation: [0.5, 0, 0]}
+  - {id: c2, type: rotated, target: column, rotation: [0, 0, 0.25]}
+  - {id: c3, type: resized, target: duct, scale_factors: [1, 1.5, 1]}
+  - {id: c4, type: missing, target: beam}
+  - id: c5
+    type: unexpected
+    class: trivial
+    element:
+      id: crate
+      pose: {xyz: [3, -3, 0.4]}
+      geometry: {type: box, size: [0.8, 0.8, 0.8]}
+)");
+    const Scenario scenario = load_scenario(path, nominal());
+    ASSERT_EQ(scenario.changes.size(), 5u);
+    EXPECT_EQ(scenario.id, "five");
+    EXPECT_EQ(scenario.seed, 3);
+    EXPECT_EQ(scenario.changes[4].observability_class, "trivial");
+    const Scene actual = apply_scenario(nominal(), scenario);
+    ASSERT_EQ(actual.elements.size(), 4u);
+    EXPECT_EQ(actual.find("wall")->pose.xyz, Eigen::Vector3d(0.5, 0, 1));
+    EXPECT_DOUBLE_EQ(actual.find("column")->pose.rpy.z(), 0.75);
+    EXPECT_DOUBLE_EQ(actual.find("duct")->geometry.size.y(), 0.75);
+    EXPECT_EQ(actual.find("beam"), nullptr);
+    ASSERT_NE(actual.find("crate"), nullptr);
+    EXPECT_EQ(actual.elements.back().id, "crate");
+    // The nominal scene is untouched.
+    EXPECT_EQ(nominal().find("wall")->pose.xyz, Eigen::Vector3d(0, 0, 1));
+}
+
+TEST(Scenario, HallBHasEightChangesAndTwentyOneActualElements) {
+    const Scene hall_b = load_manifest(test::hall_b_dir() + "/nominal.yaml");
+    const Scenario scenario = load_scenario(test::hall_b_dir() + "/changes.yaml", hall_b);
+    ASSERT_EQ(scenario.changes.size(), 8u);
+    const Scene actual = apply_scenario(hall_b, scenario);
+    EXPECT_EQ(actual.elements.size(), 21u);
+    const Element* window = actual.find("1s7WttW8LF3wo3GFHzG4IH");
+    ASSERT_NE(window, nullptr);
+    EXPECT_NEAR(window->pose.xyz.x(), 7.322898, 1e-9);
+    EXPECT_NEAR(window->pose.xyz.z(), 1.15985, 1e-9);
+}
+
+TEST(Scenario, ReadsTheReferenceScenarios) {
+    const std::string ers = test::shared_reference_dir() + "/generated/ers";
+    if (!std::filesystem::exists(ers)) GTEST_SKIP() << "no " << ers;
+    const Scene nominal = load_manifest(ers + "/ers_nominal.yaml");
+    const Scenario scenario = load_scenario(ers + "/ers_deviations.yaml", nominal);
+    EXPECT_GT(scenario.changes.size(), 20u);
+    const Scene actual = apply_scenario(nominal, scenario);
+    EXPECT_FALSE(actual.elements.empty());
+}
+
+struct BadScenario {
+    const char* name;
+    const char* text;
+    int line;
+    const char* says;
+};
+
+class ScenarioBadInput : public ::testing::TestWithParam<BadScenario> {};
+
+TEST_P(ScenarioBadInput, SaysFileLineAndWhat) {
+    const BadScenario& bad = GetParam();
+    const std::string path = test::write_temp_file(std::string("s_") + bad.name + ".yaml", bad.text);
+    try {
+        load_scenario(path, nominal());
+        FAIL() << "accepted a bad scenario";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line(), bad.line) << e.what();
+        EXPECT_NE(std::string(e.what()).find(bad.says), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()).rfind(path + ":", 0), 0u) << e.what();
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ScenarioBadInput,
+    ::testing::Values(
+        BadScenario{"type", "scenario: {id: x}\ndeviations:\n  - {id: c, type: teleported, target: wall}\n", 3,
+                    "unknown change type 'teleported'"},
+        BadScenario{"target", "scenario: {id: x}\ndeviations:\n  - {id: c, type: missing, target: roof}\n", 3,
+                    "target 'roof' is not an element"},
+        BadScenario{"twice", "scenario: {id: x}\ndeviations:\n  - {id: a, type: missing, target: wall}\n  - {id: b, type: displaced, target: wall, translation: [1, 0, 0]}\n",
+                    4, "already has change 'a'"},
+        BadScenario{"no_translation", "scenario: {id: x}\ndeviations:\n  - {id: c, type: displaced, target: wall}\n", 3,
+                    "missing field 'translation'"},
+        BadScenario{"scale", "scenario: {id: x}\ndeviations:\n  - {id: c, type: resized, target: wall, scale_factors: [1, -1, 1]}\n", 3,
+                    "scale_factors must be 3 numbers > 0"},
+        BadScenario{"inf", "scenario: {id: x}\ndeviations:\n  - {id: c, type: displaced, target: wall, translation: [.inf, 0, 0]}\n", 3,
+                    "must be a finite number"},
+        BadScenario{"schema", "schema_version: 7\nscenario: {id: x}\ndeviations: []\n", 1,
+                    "unknown schema_version 7"},
+        BadScenario{"no_scenario", "deviations: []\n", 1, "missing field 'scenario'"},
+        BadScenario{"taken", "scenario: {id: x}\ndeviations:\n  - id: c\n    type: unexpected\n    element:\n      id: wall\n      pose: {xyz: [0, 0, 0]}\n      geometry: {type: box, size: [1, 1, 1]}\n",
+                    3, "already in the nominal scene"},
+        BadScenario{"syntax", "scenario: {id: x\ndeviations: []\n", 2, "YAML syntax error"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace deltaseek
