@@ -70,7 +70,7 @@ TEST(Cli, EnvelopeFarOption) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-    for (const char* command : {"", "poses ", "envelope "}) {
+    for (const char* command : {"", "poses ", "envelope ", "sweep ", "paths ", "study "}) {
         const auto result = deltaseek(std::string(command) + "--help");
         EXPECT_EQ(result.status, 0) << command;
         EXPECT_NE(result.out.find("Usage"), std::string::npos) << command;

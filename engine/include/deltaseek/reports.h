@@ -3,10 +3,13 @@
 #include <string>
 #include <vector>
 
+#include "deltaseek/atomic_file.h"
 #include "deltaseek/candidate_poses.h"
+#include "deltaseek/capability.h"
 #include "deltaseek/envelope.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/sensor_poses.h"
+#include "deltaseek/study.h"
 
 namespace deltaseek {
 
@@ -18,5 +21,31 @@ std::string poses_json(const CandidateSet& candidates, const Robot& robot,
                        const std::vector<SensorPose>& wrist);
 
 std::string envelope_json(const EnvelopeReport& report);
+
+// The capability sweep of one or both embodiments. With two, "sensor" is "both",
+// counts add up over the distinct poses of each and "per_sensor" holds each one.
+std::string sweep_json(const std::vector<Capability>& sweeps, const Scenario& scenario,
+                       double seconds);
+
+// The study document (README "deltaseek study"): per configuration and change the
+// route outcome, the exhaustive capability, medians, path statistics, envelope and
+// the routes. No timings, so the bytes depend on the inputs alone.
+std::string study_json(const StudyResult& study, const SceneBundle& bundle, const Robot& robot);
+
+// The terminal summary of a study: observed changes per configuration and class,
+// capability limits versus routing outcomes, distances and medians.
+std::string study_summary(const StudyResult& study, const SceneBundle& bundle);
+
+std::string paths_json(const PathStatistics& paths);
+
+// Everything `deltaseek study --out DIR` writes: study.json, study.csv, study.md,
+// index.html and the SVG figures.
+FileSet study_files(const StudyResult& study, const SceneBundle& bundle, const Robot& robot);
+
+// The pose x change V matrix as CSV: one row per pose (sensor, base x, y, yaw,
+// posture), one column per change, V to four decimals.
+std::string visibility_matrix_csv(const std::vector<Capability>& sweeps,
+                                  const CandidateSet& candidates, const Robot& robot,
+                                  const Scenario& scenario);
 
 }  // namespace deltaseek

@@ -21,6 +21,9 @@ struct Geometry {
     double radius = 0.0;                             // cylinder, sphere
     double length = 0.0;                             // cylinder, along local z
     std::string mesh_file;  // mesh: path relative to the manifest's folder
+    // mesh: where the file's vertices (world frame, as written) stand now, as an affine
+    // map world <- file. Identity as loaded; apply_scenario moves it with the element.
+    Eigen::Matrix4d world_from_file = Eigen::Matrix4d::Identity();
 };
 
 struct Element {

@@ -1,8 +1,21 @@
 #include <algorithm>
 
+#include <Eigen/Geometry>
+
 #include "deltaseek/scenario.h"
 
 namespace deltaseek {
+namespace {
+
+// world <- world: the linear map `linear` applied about `centre` (x -> c + L (x - c)).
+Eigen::Matrix4d about(const Eigen::Vector3d& centre, const Eigen::Matrix3d& linear) {
+    Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+    m.topLeftCorner<3, 3>() = linear;
+    m.topRightCorner<3, 1>() = centre - linear * centre;
+    return m;
+}
+
+}  // namespace
 
 const char* to_string(ChangeType type) {
     switch (type) {
@@ -28,17 +41,34 @@ Scene apply_scenario(const Scene& nominal, const Scenario& scenario) {
         switch (change.type) {
             case ChangeType::kMissing:
                 break;  // removed below, keeping the others in order
-            case ChangeType::kDisplaced:
+            // The mesh (world_from_file) moves with the box: its pose is the box centre.
+            case ChangeType::kDisplaced: {
                 element->pose.xyz += change.translation;
+                Eigen::Matrix4d shift = Eigen::Matrix4d::Identity();
+                shift.topRightCorner<3, 1>() = change.translation;
+                element->geometry.world_from_file = shift * element->geometry.world_from_file;
                 break;
-            case ChangeType::kRotated:
+            }
+            case ChangeType::kRotated: {
+                const Eigen::Matrix3d before = rotation_from_rpy(element->pose.rpy);
                 element->pose.rpy += change.rotation;
+                const Eigen::Matrix3d after = rotation_from_rpy(element->pose.rpy);
+                element->geometry.world_from_file =
+                    about(element->pose.xyz, after * before.transpose()) *
+                    element->geometry.world_from_file;
                 break;
-            case ChangeType::kResized:
+            }
+            case ChangeType::kResized: {
                 element->geometry.size = element->geometry.size.cwiseProduct(change.scale_factors);
                 element->geometry.radius *= change.scale_factors.x();
                 element->geometry.length *= change.scale_factors.z();
+                // Along the element's own axes, about its centre.
+                const Eigen::Matrix3d r = rotation_from_rpy(element->pose.rpy);
+                element->geometry.world_from_file =
+                    about(element->pose.xyz, r * change.scale_factors.asDiagonal() * r.transpose()) *
+                    element->geometry.world_from_file;
                 break;
+            }
             case ChangeType::kUnexpected:
                 break;
         }

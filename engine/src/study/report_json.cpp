@@ -1,5 +1,7 @@
 #include "deltaseek/reports.h"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "deltaseek/pose.h"
@@ -24,13 +26,160 @@ json pose_entry(const SensorPose& pose, const CandidateSet& candidates, const Ro
     return entry;
 }
 
-json envelope_entry(const CameraEnvelope& e) {
+json camera_envelope_entry(const CameraEnvelope& e) {
     return {{"posture", e.name},          {"height", rounded(e.height, 4)},
             {"pitch", rounded(e.pitch, 4)}, {"reach", rounded(e.reach, 4)},
             {"numeric_reach", rounded(e.numeric_reach, 4)}};
 }
 
+json sweep_entry(const std::vector<Capability>& sweeps, const Scenario& scenario) {
+    json entry;
+    std::size_t poses = 0;
+    std::int64_t rays = 0;
+    for (const Capability& c : sweeps) {
+        poses += c.poses.size();
+        rays += c.stats.rays;
+    }
+    entry["sensor"] = sweeps.size() == 1 ? to_string(sweeps[0].sensor) : "both";
+    entry["distinct_poses"] = poses;
+    entry["rays"] = rays;
+    json counts = json::object();
+    json best = json::object();
+    for (std::size_t i = 0; i < scenario.changes.size(); ++i) {
+        int count = 0;
+        double v = 0.0;
+        for (const Capability& c : sweeps) {
+            count += c.admissible_counts[i];
+            v = std::max(v, c.best[i]);
+        }
+        counts[scenario.changes[i].id] = count;
+        best[scenario.changes[i].id] = rounded(v, 4);
+    }
+    entry["counts"] = std::move(counts);
+    entry["best"] = std::move(best);
+    return entry;
+}
+
+json envelope_entry(const EnvelopeReport& report) {
+    json doc;
+    doc["far"] = rounded(report.far, 4);
+    doc["ceiling"] = report.ceiling ? json(rounded(*report.ceiling, 4)) : json(nullptr);
+    doc["chassis"] = {{"height", rounded(report.chassis.height, 4)},
+                      {"pitch", rounded(report.chassis.pitch, 4)},
+                      {"reach", rounded(report.chassis.reach, 4)},
+                      {"numeric_reach", rounded(report.chassis.numeric_reach, 4)}};
+    json wrist = json::array();
+    for (const CameraEnvelope& e : report.wrist) wrist.push_back(camera_envelope_entry(e));
+    doc["wrist"] = std::move(wrist);
+    doc["wrist_reach"] = rounded(report.wrist_reach, 4);
+    doc["band"] = report.band ? json(rounded(*report.band, 4)) : json(nullptr);
+    doc["numeric_max_error"] = rounded(report.numeric_max_error, 6);
+    json changes = json::array();
+    for (const HeightChange& h : report.height_changes) {
+        changes.push_back({{"id", h.id},
+                           {"bottom", rounded(h.bottom, 4)},
+                           {"above_chassis", rounded(h.above_chassis, 4)}});
+    }
+    doc["height_changes"] = std::move(changes);
+    return doc;
+}
+
+json capability_entry(const Capability& capability, const Scenario& scenario) {
+    json counts = json::object();
+    json best = json::object();
+    for (std::size_t i = 0; i < scenario.changes.size(); ++i) {
+        counts[scenario.changes[i].id] = capability.admissible_counts[i];
+        best[scenario.changes[i].id] = rounded(capability.best[i], 4);
+    }
+    return {{"counts", std::move(counts)},
+            {"best", std::move(best)},
+            {"distinct_poses", capability.poses.size()}};
+}
+
+json paths_entry(const PathStatistics& paths) {
+    return {{"pairs", paths.pairs},
+            {"unreachable_pairs", paths.unreachable_pairs},
+            {"ratio_mean", rounded(paths.mean_ratio, 4)},
+            {"ratio_sd", rounded(paths.sd_ratio, 4)},
+            {"ratio_max", rounded(paths.max_ratio, 4)},
+            {"resolution", rounded(paths.resolution, 4)},
+            {"inflation", rounded(paths.inflation, 4)}};
+}
+
+json optional_number(const std::optional<double>& value, int digits) {
+    return value ? json(rounded(*value, digits)) : json(nullptr);
+}
+
 }  // namespace
+
+std::string paths_json(const PathStatistics& paths) { return paths_entry(paths).dump(2) + "\n"; }
+
+std::string study_json(const StudyResult& study, const SceneBundle& bundle, const Robot& robot) {
+    json doc;
+    doc["scene"] = study.scene_name;
+    json configurations = json::object();
+    json routes = json::object();
+    json budget_used = json::object();
+    for (const ConfigurationResult& r : study.configurations) {
+        json outcomes = json::array();
+        for (const ChangeOutcome& o : r.outcomes) {
+            outcomes.push_back(
+                {{"deviation", o.change_id},
+                 {"class", o.observability_class},
+                 {"type", to_string(o.type)},
+                 {"detected", o.detected},
+                 {"distance_m", optional_number(o.distance, 3)},
+                 {"resolved_by", o.resolved_by ? json(to_string(*o.resolved_by)) : json(nullptr)},
+                 {"best_visible_fraction", rounded(o.best_visibility, 4)},
+                 {"miss", o.miss.empty() ? json(nullptr) : json(o.miss)}});
+        }
+        configurations[to_string(r.configuration)] = std::move(outcomes);
+        json stations = json::array();
+        for (const RouteStation& s : r.route.stations) {
+            const Viewpoint& v = study.viewpoints[s.viewpoint];
+            const BasePose& base = study.candidates.base_poses[v.base_pose];
+            stations.push_back({{"base", {rounded(base.xy.x()), rounded(base.xy.y()), rounded(base.yaw, 7)}},
+                                {"posture", robot.postures[v.posture].name},
+                                {"step_m", rounded(s.step, 3)},
+                                {"cumulative_m", rounded(s.cumulative, 3)}});
+        }
+        routes[to_string(r.configuration)] = std::move(stations);
+        budget_used[to_string(r.configuration)] = rounded(r.route.budget_used, 3);
+    }
+    doc["configurations"] = std::move(configurations);
+    doc["pose_counts"] = {{"chassis", capability_entry(study.chassis_capability, bundle.scenario)},
+                          {"wrist", capability_entry(study.wrist_capability, bundle.scenario)}};
+    json chassis_capability = json::array();
+    for (std::size_t i = 0; i < bundle.scenario.changes.size(); ++i) {
+        if (study.chassis_capability.admissible_counts[i] > 0) {
+            chassis_capability.push_back(bundle.scenario.changes[i].id);
+        }
+    }
+    doc["chassis_capability"] = std::move(chassis_capability);
+    doc["candidate_base_poses"] = study.candidates.base_poses.size();
+    doc["start"] = rounded(study.start);
+    doc["median_distance_m"] = {{"chassis", optional_number(study.median_chassis, 3)},
+                                {"wrist", optional_number(study.median_wrist, 3)}};
+    doc["paths"] = paths_entry(study.paths);
+    doc["envelope"] = envelope_entry(study.envelope);
+    doc["routes"] = std::move(routes);
+    doc["budget_used_m"] = std::move(budget_used);
+    return doc.dump(2) + "\n";
+}
+
+std::string sweep_json(const std::vector<Capability>& sweeps, const Scenario& scenario,
+                       double seconds) {
+    json doc = sweep_entry(sweeps, scenario);
+    if (sweeps.size() > 1) {
+        json per_sensor = json::object();
+        for (const Capability& c : sweeps) {
+            per_sensor[to_string(c.sensor)] = sweep_entry({c}, scenario);
+        }
+        doc["per_sensor"] = std::move(per_sensor);
+    }
+    doc["seconds"] = rounded(seconds, 6);
+    return doc.dump(2) + "\n";
+}
 
 std::string poses_json(const CandidateSet& candidates, const Robot& robot,
                        const std::vector<SensorPose>& chassis,
@@ -49,27 +198,7 @@ std::string poses_json(const CandidateSet& candidates, const Robot& robot,
 }
 
 std::string envelope_json(const EnvelopeReport& report) {
-    json doc;
-    doc["far"] = rounded(report.far, 4);
-    doc["ceiling"] = report.ceiling ? json(rounded(*report.ceiling, 4)) : json(nullptr);
-    doc["chassis"] = {{"height", rounded(report.chassis.height, 4)},
-                      {"pitch", rounded(report.chassis.pitch, 4)},
-                      {"reach", rounded(report.chassis.reach, 4)},
-                      {"numeric_reach", rounded(report.chassis.numeric_reach, 4)}};
-    json wrist = json::array();
-    for (const CameraEnvelope& e : report.wrist) wrist.push_back(envelope_entry(e));
-    doc["wrist"] = std::move(wrist);
-    doc["wrist_reach"] = rounded(report.wrist_reach, 4);
-    doc["band"] = report.band ? json(rounded(*report.band, 4)) : json(nullptr);
-    doc["numeric_max_error"] = rounded(report.numeric_max_error, 6);
-    json changes = json::array();
-    for (const HeightChange& h : report.height_changes) {
-        changes.push_back({{"id", h.id},
-                           {"bottom", rounded(h.bottom, 4)},
-                           {"above_chassis", rounded(h.above_chassis, 4)}});
-    }
-    doc["height_changes"] = std::move(changes);
-    return doc.dump(2) + "\n";
+    return envelope_entry(report).dump(2) + "\n";
 }
 
 }  // namespace deltaseek

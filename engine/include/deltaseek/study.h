@@ -1,0 +1,87 @@
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "deltaseek/candidate_poses.h"
+#include "deltaseek/capability.h"
+#include "deltaseek/envelope.h"
+#include "deltaseek/greedy_route.h"
+#include "deltaseek/path_statistics.h"
+#include "deltaseek/robot.h"
+#include "deltaseek/scene_bundle.h"
+
+namespace deltaseek {
+
+// Which cameras a route may use (reference-model §7).
+enum class Configuration { kChassis, kWrist, kBoth };
+const char* to_string(Configuration configuration);
+
+struct StudyOptions {
+    CandidateOptions candidates;  // grid, yaws, room, start hint, inflation
+    RouteOptions route;           // budget etc.
+    std::vector<Configuration> configurations{Configuration::kChassis, Configuration::kWrist,
+                                              Configuration::kBoth};
+    VisibilityOptions visibility;
+    CameraIntrinsics camera;      // both cameras
+    // Progress lines ("sweep chassis: 240 poses") for long runs; null for none.
+    std::function<void(const std::string&)> progress;
+};
+
+// A route viewpoint: a base pose and an arm posture (reference-model §7 order).
+struct Viewpoint {
+    int base_pose = 0;
+    int posture = 0;
+};
+
+// One change as one configuration's route saw it.
+struct ChangeOutcome {
+    std::string change_id;
+    std::string observability_class;
+    ChangeType type = ChangeType::kUnexpected;
+    bool detected = false;
+    std::optional<double> distance;           // drivable metres from the first station
+    std::optional<int> station;               // index into the route's stations
+    std::optional<Sensor> resolved_by;        // first camera over the threshold
+    double best_visibility = 0.0;             // best V along the whole route
+    // Why an undetected change was missed: no admissible pose of this configuration
+    // exists ("capability"), or poses exist but the route did not reach one
+    // ("routing"). Empty when detected.
+    std::string miss;
+};
+
+struct ConfigurationResult {
+    Configuration configuration = Configuration::kChassis;
+    RouteResult route;
+    std::vector<ChangeOutcome> outcomes;  // scenario order
+    int detected = 0;
+};
+
+struct StudyResult {
+    std::string scene_name;
+    CandidateSet candidates;
+    std::vector<Viewpoint> viewpoints;  // base pose x posture
+    Eigen::Vector2d start = Eigen::Vector2d::Zero();
+    double budget = 0.0;  // route budget, metres
+    std::vector<ConfigurationResult> configurations;
+    Capability chassis_capability;  // exhaustive, distinct poses
+    Capability wrist_capability;
+    // Median drivable distance to first observation over the changes that both the
+    // chassis and the wrist routes observe; nullopt when there are none.
+    std::optional<double> median_chassis;
+    std::optional<double> median_wrist;
+    PathStatistics paths;
+    EnvelopeReport envelope;
+};
+
+// Runs the whole study: candidate poses, exhaustive capability of both cameras,
+// path statistics, and for each configuration the greedy route over the nominal
+// model, scored against the actual scene. Deterministic at any thread count.
+StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
+                      const StudyOptions& options);
+
+}  // namespace deltaseek

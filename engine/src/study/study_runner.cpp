@@ -1,0 +1,216 @@
+#include <algorithm>
+
+#include "deltaseek/error.h"
+
+#include "deltaseek/drivable_distance.h"
+#include "deltaseek/occupancy_grid.h"
+#include "deltaseek/study.h"
+
+namespace deltaseek {
+namespace {
+
+void say(const StudyOptions& options, const std::string& line) {
+    if (options.progress) options.progress(line);
+}
+
+std::optional<double> median(std::vector<double> values) {
+    if (values.empty()) return std::nullopt;
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// What the planner knows: V of every nominal element from every viewpoint, per camera
+// (reference-model §7), on the nominal model only.
+struct PlannerVisibility {
+    Eigen::MatrixXd chassis;  // elements x viewpoints
+    Eigen::MatrixXd wrist;
+};
+
+PlannerVisibility planner_visibility(const SceneBundle& bundle, const Robot& robot,
+                                     const CandidateSet& candidates,
+                                     const std::vector<Viewpoint>& viewpoints,
+                                     const std::vector<int>& wrist_column,
+                                     const StudyOptions& options) {
+    const VisibilityEngine nominal(bundle.nominal, options.visibility);
+    std::vector<kernels::TargetSamples> targets;
+    for (int e = 0; e < nominal.element_count(); ++e) targets.push_back(nominal.element_samples(e));
+    const kernels::CameraModel camera = camera_model(options.camera);
+
+    std::vector<Eigen::Isometry3d> chassis_cameras;
+    for (const SensorPose& pose : chassis_poses(candidates, robot)) {
+        chassis_cameras.push_back(pose.world_from_camera);
+    }
+    std::vector<Eigen::Isometry3d> wrist_cameras;
+    for (const SensorPose& pose : wrist_poses(candidates, robot)) {
+        wrist_cameras.push_back(pose.world_from_camera);
+    }
+    const kernels::CountMatrix chassis = nominal.visible_samples(targets, chassis_cameras, camera);
+    const kernels::CountMatrix wrist = nominal.visible_samples(targets, wrist_cameras, camera);
+
+    PlannerVisibility v;
+    const int elements = static_cast<int>(targets.size());
+    v.chassis = Eigen::MatrixXd::Zero(elements, viewpoints.size());
+    v.wrist = Eigen::MatrixXd::Zero(elements, viewpoints.size());
+    for (int i = 0; i < static_cast<int>(viewpoints.size()); ++i) {
+        for (int e = 0; e < elements; ++e) {
+            const double total = static_cast<double>(targets[e].points.size());
+            v.chassis(e, i) = chassis(e, viewpoints[i].base_pose) / total;
+            if (wrist_column[i] >= 0) v.wrist(e, i) = wrist(e, wrist_column[i]) / total;
+        }
+    }
+    return v;
+}
+
+bool uses(Configuration configuration, Sensor sensor) {
+    return configuration == Configuration::kBoth ||
+           (configuration == Configuration::kChassis) == (sensor == Sensor::kChassis);
+}
+
+// Replays the route's stations against the actual scene (reference-model §7):
+// a change is first observed at the first station whose evidence V >= 0.05, the
+// wrist camera tried before the chassis camera.
+ConfigurationResult score_route(Configuration configuration, RouteResult route,
+                                const SceneBundle& bundle, const StudyResult& study,
+                                const std::vector<int>& wrist_column) {
+    ConfigurationResult result;
+    result.configuration = configuration;
+    result.route = std::move(route);
+    const std::vector<Change>& changes = bundle.scenario.changes;
+    for (int c = 0; c < static_cast<int>(changes.size()); ++c) {
+        ChangeOutcome outcome;
+        outcome.change_id = changes[c].id;
+        outcome.observability_class = changes[c].observability_class;
+        outcome.type = changes[c].type;
+        for (int s = 0; s < static_cast<int>(result.route.stations.size()); ++s) {
+            const RouteStation& station = result.route.stations[s];
+            const Viewpoint& viewpoint = study.viewpoints[station.viewpoint];
+            for (const Sensor sensor : {Sensor::kWrist, Sensor::kChassis}) {
+                if (!uses(configuration, sensor)) continue;
+                double v = 0.0;
+                if (sensor == Sensor::kChassis) {
+                    v = study.chassis_capability.visibility(c, viewpoint.base_pose);
+                } else if (wrist_column[station.viewpoint] >= 0) {
+                    v = study.wrist_capability.visibility(c, wrist_column[station.viewpoint]);
+                }
+                outcome.best_visibility = std::max(outcome.best_visibility, v);
+                if (!outcome.detected && is_admissible(v)) {
+                    outcome.detected = true;
+                    outcome.distance = station.cumulative;
+                    outcome.station = s;
+                    outcome.resolved_by = sensor;
+                }
+            }
+        }
+        if (!outcome.detected) {
+            int admissible = 0;
+            if (uses(configuration, Sensor::kChassis)) {
+                admissible += study.chassis_capability.admissible_counts[c];
+            }
+            if (uses(configuration, Sensor::kWrist)) {
+                admissible += study.wrist_capability.admissible_counts[c];
+            }
+            outcome.miss = admissible == 0 ? "capability" : "routing";
+        }
+        result.detected += outcome.detected ? 1 : 0;
+        result.outcomes.push_back(std::move(outcome));
+    }
+    return result;
+}
+
+}  // namespace
+
+const char* to_string(Configuration configuration) {
+    switch (configuration) {
+        case Configuration::kChassis: return "chassis";
+        case Configuration::kWrist: return "wrist";
+        case Configuration::kBoth: return "both";
+    }
+    return "unknown";
+}
+
+StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
+                      const StudyOptions& options) {
+    StudyResult study;
+    study.scene_name = bundle.name;
+    study.candidates = generate_candidates(bundle.nominal, options.candidates);
+    say(options, "candidates: " + std::to_string(study.candidates.positions.size()) +
+                     " positions, " + std::to_string(study.candidates.base_poses.size()) +
+                     " base poses");
+    if (study.candidates.positions.empty()) {
+        throw InputError(bundle.nominal.path, "no free candidate position in the room");
+    }
+    study.start = study.candidates.start();
+    study.budget = options.route.budget;
+
+    // Viewpoints in the reference order: base pose (position, yaw), then posture.
+    // wrist_column maps a viewpoint to its wrist pose (-1 where the camera is too low).
+    const std::vector<SensorPose> wrist = wrist_poses(study.candidates, robot);
+    std::vector<int> wrist_column;
+    int next_wrist = 0;
+    for (int b = 0; b < static_cast<int>(study.candidates.base_poses.size()); ++b) {
+        for (int k = 0; k < static_cast<int>(robot.postures.size()); ++k) {
+            study.viewpoints.push_back({b, k});
+            const bool present = next_wrist < static_cast<int>(wrist.size()) &&
+                                 wrist[next_wrist].base_pose == b && wrist[next_wrist].posture == k;
+            wrist_column.push_back(present ? next_wrist++ : -1);
+        }
+    }
+
+    say(options, "capability sweep: " + std::to_string(study.candidates.base_poses.size()) +
+                     " chassis and " + std::to_string(wrist.size()) + " wrist poses");
+    const VisibilityEngine actual(bundle.actual, options.visibility);
+    study.chassis_capability = sweep_capability(bundle, robot, study.candidates, Sensor::kChassis,
+                                                actual, options.camera);
+    study.wrist_capability = sweep_capability(bundle, robot, study.candidates, Sensor::kWrist,
+                                              actual, options.camera);
+
+    say(options, "occupancy grid and drivable distances");
+    OccupancyGridOptions grid_options;
+    grid_options.inflation = options.candidates.inflation;
+    const DrivableDistance distance(OccupancyGrid(bundle.nominal, grid_options));
+    study.paths = path_statistics(study.candidates.positions, distance);
+    study.envelope = vertical_envelope(robot, options.camera, &bundle.nominal, &bundle.scenario);
+
+    say(options, "planner visibility over the nominal model: " +
+                     std::to_string(study.viewpoints.size()) + " viewpoints");
+    const PlannerVisibility planner = planner_visibility(bundle, robot, study.candidates,
+                                                         study.viewpoints, wrist_column, options);
+    std::vector<Eigen::Vector2d> viewpoint_xy;
+    for (const Viewpoint& v : study.viewpoints) {
+        viewpoint_xy.push_back(study.candidates.base_poses[v.base_pose].xy);
+    }
+    for (const Configuration configuration : options.configurations) {
+        const Eigen::MatrixXd v = configuration == Configuration::kChassis ? planner.chassis
+                                  : configuration == Configuration::kWrist
+                                      ? planner.wrist
+                                      : Eigen::MatrixXd(planner.chassis.cwiseMax(planner.wrist));
+        RouteResult route = plan_greedy_route(v, viewpoint_xy, study.start, distance, options.route);
+        say(options, std::string("route ") + to_string(configuration) + ": " +
+                         std::to_string(route.stations.size()) + " stations, " +
+                         std::to_string(route.budget_used) + " m");
+        study.configurations.push_back(
+            score_route(configuration, std::move(route), bundle, study, wrist_column));
+    }
+
+    const ConfigurationResult* chassis = nullptr;
+    const ConfigurationResult* wrist_route = nullptr;
+    for (const ConfigurationResult& r : study.configurations) {
+        if (r.configuration == Configuration::kChassis) chassis = &r;
+        if (r.configuration == Configuration::kWrist) wrist_route = &r;
+    }
+    if (chassis != nullptr && wrist_route != nullptr) {
+        std::vector<double> chassis_distances, wrist_distances;
+        for (std::size_t c = 0; c < chassis->outcomes.size(); ++c) {
+            if (chassis->outcomes[c].detected && wrist_route->outcomes[c].detected) {
+                chassis_distances.push_back(*chassis->outcomes[c].distance);
+                wrist_distances.push_back(*wrist_route->outcomes[c].distance);
+            }
+        }
+        study.median_chassis = median(chassis_distances);
+        study.median_wrist = median(wrist_distances);
+    }
+    return study;
+}
+
+}  // namespace deltaseek

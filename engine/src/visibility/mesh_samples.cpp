@@ -1,0 +1,71 @@
+#include "deltaseek/mesh_samples.h"
+
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+namespace deltaseek {
+
+MeshSamples sample_mesh_surface(const TriangleMesh& mesh,
+                                const MeshSampleOptions& options) {
+    const std::size_t n_tri = mesh.triangles.size();
+    std::vector<double> area(n_tri);
+    double total_area = 0.0;
+    for (std::size_t i = 0; i < n_tri; ++i) {
+        const Eigen::Vector3i& t = mesh.triangles[i];
+        area[i] = 0.5 * (mesh.vertices[t[1]] - mesh.vertices[t[0]])
+                            .cross(mesh.vertices[t[2]] - mesh.vertices[t[0]])
+                            .norm();
+        total_area += area[i];
+    }
+    MeshSamples samples;
+    if (!(total_area > 0.0)) {
+        samples.points.resize(3, 0);
+        samples.normals.resize(3, 0);
+        samples.triangle.resize(0);
+        return samples;
+    }
+    const long total = std::max<long>(options.min_samples,
+                                      std::lround(total_area * options.per_square_metre));
+    samples.points.resize(3, total);
+    samples.normals.resize(3, total);
+    samples.triangle.resize(total);
+    // Cumulative rounding: triangle i gets round(C_i) - round(C_{i-1}) samples, C the
+    // running area share, so the counts add up to `total` exactly.
+    // R2 sequence (Roberts 2018): alpha = (1/g, 1/g^2), g the plastic number.
+    constexpr double kG = 1.32471795724474602596;
+    constexpr double kA1 = 1.0 / kG, kA2 = 1.0 / (kG * kG);
+    double cumulative = 0.0;
+    long previous = 0, column = 0;
+    for (std::size_t i = 0; i < n_tri && column < total; ++i) {
+        cumulative += area[i];
+        const long upto =
+            std::lround(cumulative / total_area * static_cast<double>(total));
+        const long count = upto - previous;
+        previous = upto;
+        if (count <= 0 || !(area[i] > 0.0)) continue;
+        const Eigen::Vector3i& t = mesh.triangles[i];
+        const Eigen::Vector3d& a = mesh.vertices[t[0]];
+        const Eigen::Vector3d e1 = mesh.vertices[t[1]] - a;
+        const Eigen::Vector3d e2 = mesh.vertices[t[2]] - a;
+        const Eigen::Vector3d normal = e1.cross(e2).normalized();
+        for (long j = 0; j < count && column < total; ++j, ++column) {
+            double u = std::fmod(0.5 + static_cast<double>(j) * kA1, 1.0);
+            double v = std::fmod(0.5 + static_cast<double>(j) * kA2, 1.0);
+            if (u + v > 1.0) {  // fold the square onto the triangle
+                u = 1.0 - u;
+                v = 1.0 - v;
+            }
+            samples.points.col(column) = a + u * e1 + v * e2;
+            samples.normals.col(column) = normal;
+            samples.triangle[column] = static_cast<int>(i);
+        }
+    }
+    samples.points.conservativeResize(3, column);
+    samples.normals.conservativeResize(3, column);
+    samples.triangle.conservativeResize(column);
+    return samples;
+}
+
+}  // namespace deltaseek

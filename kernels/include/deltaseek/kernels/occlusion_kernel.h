@@ -1,0 +1,75 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include <Eigen/Geometry>
+
+#include "deltaseek/kernels/types.h"
+
+namespace deltaseek::kernels {
+
+enum class Backend {
+    kEmbree,  // one shared Embree BVH, packet rays (kernels/cpu/)
+    kScalar,  // exact double-precision brute force, no BVH (kernels/reference/)
+};
+
+// Defaults are paper mode (reference-model §5).
+struct KernelOptions {
+    Backend backend = Backend::kEmbree;
+    int threads = 1;              // OpenMP team for count_visible, and Embree "threads=N"
+    double end_clearance = 1e-4;  // metres trimmed at both ends of each segment (§5.4)
+};
+
+// What one count_visible call did. Counts are over (target, camera) pairs and samples.
+struct KernelStats {
+    std::int64_t candidate_samples = 0;  // targets' samples x cameras
+    std::int64_t surviving_samples = 0;  // passed incidence and frustum
+    std::int64_t rays = 0;  // segments handed to the ray tracer, one per survivor
+    std::int64_t rejected_targets = 0;  // pairs culled before any per-sample test
+};
+
+// Counts, for many targets and camera poses at once, the target samples that a pinhole
+// camera sees: incidence, frustum, then an occlusion segment against one shared scene.
+class OcclusionKernel {
+  public:
+    // Builds and commits the BVH once (Embree) or keeps the boxes and triangles (scalar).
+    // Geometry ids: boxes first (0 .. boxes-1), then meshes. Returns kInvalidArgument for
+    // non-finite or negative box extents, a triangle index out of range, threads < 1 or a
+    // negative clearance; kDeviceError / kOutOfMemory when Embree fails. *out is set only
+    // on kOk.
+    [[nodiscard]] static KernelStatus create(
+        const OccluderScene& scene, const KernelOptions& options,
+        std::unique_ptr<OcclusionKernel>* out) noexcept;
+    ~OcclusionKernel();
+    OcclusionKernel(const OcclusionKernel&) = delete;
+    OcclusionKernel& operator=(const OcclusionKernel&) = delete;
+
+    // Resizes *out to targets.size() x world_from_camera.size(); entry (t, p) is the
+    // number of samples of targets[t] that, seen from camera p (world_from_camera, body
+    // frame +x optical axis, +y left, +z up; metres), pass
+    //   1. incidence: dot(n, unit(c - s)) >= camera.min_cos_incidence,
+    //   2. frustum: (f, y, z) = R^T (s - c), near <= f <= far, |y| <= f tan_half_hfov,
+    //      |z| <= f tan_half_vfov (far is an axial cutoff, not a range),
+    //   3. occlusion: the segment c -> s, trimmed by end_clearance at both ends, meets no
+    //      occluder geometry other than targets[t].excluded_geometry.
+    // const and thread-safe; results are identical at any thread count. Returns
+    // kInvalidArgument (out untouched) when points and normals differ in size, a point,
+    // normal, pose or camera value is not finite, or excluded_geometry is not -1 or a
+    // geometry id. *stats, when given, is overwritten with this call's figures.
+    [[nodiscard]] KernelStatus count_visible(
+        std::span<const TargetSamples> targets,
+        std::span<const Eigen::Isometry3d> world_from_camera, const CameraModel& camera,
+        CountMatrix* out, KernelStats* stats = nullptr) const noexcept;
+
+    const KernelOptions& options() const noexcept;
+    int geometry_count() const noexcept;  // boxes + meshes
+
+  private:
+    struct Impl;
+    explicit OcclusionKernel(std::unique_ptr<Impl> impl) noexcept;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace deltaseek::kernels

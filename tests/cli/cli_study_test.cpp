@@ -1,0 +1,128 @@
+// The sweep, paths and study commands' contracts.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "test_paths.h"
+
+namespace deltaseek {
+namespace {
+
+test::CommandResult deltaseek(const std::string& args) {
+    return test::run_command(test::cli_path() + " " + args);
+}
+
+TEST(CliSweep, ChassisJsonContract) {
+    const auto result = deltaseek("sweep --sensor chassis --json");
+    ASSERT_EQ(result.status, 0) << result.err;
+    const auto doc = nlohmann::ordered_json::parse(result.out);
+    EXPECT_EQ(doc["sensor"], "chassis");
+    EXPECT_EQ(doc["distinct_poses"], 240);
+    EXPECT_GT(doc["rays"].get<int>(), 0);
+    EXPECT_EQ(doc["counts"]["T1-pallet-stack"], 30);
+    EXPECT_EQ(doc["counts"]["I2-standing-panel"], 14);
+    EXPECT_EQ(doc["counts"]["H1-rack-tote"], 0);
+    EXPECT_NEAR(doc["best"]["T1-pallet-stack"].get<double>(), 0.3333, 1e-4);
+    EXPECT_TRUE(doc.contains("seconds"));
+    // Scenario order.
+    EXPECT_EQ(doc["counts"].begin().key(), "T1-pallet-stack");
+}
+
+TEST(CliSweep, BothWithMatrixAndThreadsAgree) {
+    const std::string matrix = test::write_temp_file("sweep_matrix.csv", "");
+    std::filesystem::remove(matrix);
+    const auto one = deltaseek("sweep --sensor both --json --threads 1 --matrix " + matrix);
+    ASSERT_EQ(one.status, 0) << one.err;
+    const auto two = deltaseek("sweep --sensor both --json --threads 2 --backend scalar");
+    ASSERT_EQ(two.status, 0) << two.err;
+    auto a = nlohmann::json::parse(one.out);
+    auto b = nlohmann::json::parse(two.out);
+    EXPECT_EQ(a["distinct_poses"], 1440);
+    EXPECT_EQ(a["counts"], b["counts"]);
+    EXPECT_EQ(a["per_sensor"]["wrist"]["distinct_poses"], 1200);
+    std::ifstream csv(matrix);
+    std::string header;
+    std::getline(csv, header);
+    EXPECT_EQ(header.rfind("sensor,base_x,base_y,base_yaw,posture,T1-pallet-stack", 0), 0u);
+    int rows = 0;
+    for (std::string line; std::getline(csv, line);) ++rows;
+    EXPECT_EQ(rows, 1440);
+}
+
+TEST(CliPaths, JsonContract) {
+    const auto result = deltaseek("paths --json");
+    ASSERT_EQ(result.status, 0) << result.err;
+    const auto doc = nlohmann::json::parse(result.out);
+    EXPECT_EQ(doc["pairs"], 1770);
+    EXPECT_NEAR(doc["ratio_mean"].get<double>(), 1.045, 2e-3);
+    EXPECT_NEAR(doc["ratio_sd"].get<double>(), 0.037, 2e-3);
+    EXPECT_NEAR(doc["ratio_max"].get<double>(), 1.39, 1e-2);
+    EXPECT_DOUBLE_EQ(doc["resolution"].get<double>(), 0.06);
+    EXPECT_DOUBLE_EQ(doc["inflation"].get<double>(), 0.606);
+}
+
+TEST(CliStudy, SummaryNamesCapabilityAndRoutingMisses) {
+    const auto result = deltaseek("study --quiet");
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_TRUE(result.err.empty()) << result.err;
+    EXPECT_NE(result.out.find("chassis route: observes 5 of 8"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("wrist route: observes 8 of 8"), std::string::npos);
+    EXPECT_NE(result.out.find("H1-rack-tote             missed: capability limit"), std::string::npos);
+    EXPECT_NE(result.out.find("I2-standing-panel        missed: routing outcome, admissible from 14 of 240"),
+              std::string::npos);
+}
+
+TEST(CliStudy, JsonContractAndOutFolder) {
+    const std::string dir = test::write_temp_file("study_out/.keep", "");
+    std::filesystem::remove_all(std::filesystem::path(dir).parent_path());
+    const std::string out = std::filesystem::path(dir).parent_path().string();
+    const auto result = deltaseek("study --json --out " + out);
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_NE(result.err.find("capability sweep"), std::string::npos) << "progress on stderr";
+    const auto doc = nlohmann::json::parse(result.out);
+    const auto& chassis = doc["configurations"]["chassis"];
+    ASSERT_EQ(chassis.size(), 8u);
+    EXPECT_EQ(chassis[0]["deviation"], "T1-pallet-stack");
+    EXPECT_EQ(chassis[0]["class"], "trivial");
+    EXPECT_EQ(chassis[0]["type"], "unexpected");
+    EXPECT_EQ(chassis[0]["detected"], true);
+    EXPECT_NEAR(chassis[0]["distance_m"].get<double>(), 14.203, 1e-3);
+    EXPECT_EQ(chassis[0]["resolved_by"], "chassis");
+    EXPECT_TRUE(chassis[2]["distance_m"].is_null());
+    EXPECT_EQ(doc["pose_counts"]["chassis"]["distinct_poses"], 240);
+    EXPECT_EQ(doc["pose_counts"]["chassis"]["counts"]["I2-standing-panel"], 14);
+    EXPECT_EQ(doc["chassis_capability"].size(), 6u);
+    EXPECT_EQ(doc["candidate_base_poses"], 240);
+    EXPECT_NEAR(doc["median_distance_m"]["wrist"].get<double>(), 6.0, 0.05);
+    EXPECT_NEAR(doc["median_distance_m"]["chassis"].get<double>(), 14.2, 0.05);
+    EXPECT_EQ(doc["paths"]["pairs"], 1770);
+    EXPECT_NEAR(doc["envelope"]["chassis"]["reach"].get<double>(), 2.238, 1e-3);
+    EXPECT_FALSE(doc["routes"]["wrist"].empty());
+    EXPECT_TRUE(doc["routes"]["wrist"][0].contains("posture"));
+    EXPECT_DOUBLE_EQ(doc["routes"]["wrist"][0]["cumulative_m"].get<double>(), 0.0);
+    // The folder holds the same document.
+    std::ifstream written(out + "/study.json");
+    std::stringstream text;
+    text << written.rdbuf();
+    EXPECT_EQ(nlohmann::json::parse(text.str()), doc);
+}
+
+TEST(CliStudy, OptionsAndBadInput) {
+    auto result = deltaseek("study --quiet --json --config chassis --budget 10 --start 4 -4");
+    ASSERT_EQ(result.status, 0) << result.err;
+    const auto doc = nlohmann::json::parse(result.out);
+    EXPECT_TRUE(doc["configurations"].contains("chassis"));
+    EXPECT_FALSE(doc["configurations"].contains("wrist"));
+    EXPECT_LE(doc["budget_used_m"]["chassis"].get<double>(), 10.0);
+    result = deltaseek("study --config tricycle");
+    EXPECT_EQ(result.status, 2);
+    result = deltaseek("study --out /nonexistent/folder/x");
+    EXPECT_EQ(result.status, 2);
+    EXPECT_NE(result.err.find("does not exist"), std::string::npos) << result.err;
+}
+
+}  // namespace
+}  // namespace deltaseek

@@ -1,0 +1,199 @@
+// deltaseek import: an IFC2X3 file -> a scene folder (manifest + meshes).
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <system_error>
+#include <vector>
+
+#include <deltaseek/deltaseek.h>
+#include <deltaseek/ifc_import.h>
+#include <deltaseek/manifest_writer.h>
+#include <deltaseek/mesh_io.h>
+
+#include "command_registry.h"
+
+namespace deltaseek::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ImportOptions {
+    std::string ifc;
+    std::string out;
+    std::string geometry = "obb";
+    std::vector<double> room;
+    std::vector<double> z;
+    std::string room_id = "room";
+    std::string overlay;
+    std::vector<std::string> exclude_classes;
+    std::string manifest_name = "nominal.yaml";
+    double min_cut_extent = kMinCutExtent;
+    bool quiet = false;
+};
+
+void write_bytes(const fs::path& path, const std::string& bytes) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) throw InputError(path.string(), "cannot write");
+}
+
+// Moves everything in `staging` into `target` (created if missing); an entry of
+// the same name is replaced.
+void commit(const fs::path& staging, const fs::path& target) {
+    std::error_code ec;
+    if (!fs::exists(target, ec)) {
+        fs::rename(staging, target, ec);
+        if (ec)
+            throw InputError(target.string(),
+                             "cannot create the output folder: " + ec.message());
+        return;
+    }
+    if (!fs::is_directory(target, ec)) {
+        throw InputError(target.string(), "--out exists and is not a folder");
+    }
+    for (const fs::directory_entry& entry : fs::directory_iterator(staging)) {
+        const fs::path destination = target / entry.path().filename();
+        fs::remove_all(destination, ec);
+        fs::rename(entry.path(), destination, ec);
+        if (ec) throw InputError(destination.string(), "cannot write: " + ec.message());
+    }
+    fs::remove_all(staging, ec);
+}
+
+void run(const ImportOptions& options) {
+    IfcImportOptions import;
+    if (options.geometry == "obb")
+        import.geometry = IfcGeometry::kObb;
+    else if (options.geometry == "aabb")
+        import.geometry = IfcGeometry::kAabb;
+    else
+        import.geometry = IfcGeometry::kMesh;
+    if (options.room.empty() != options.z.empty()) {
+        throw InputError("--room", "--room X0 Y0 X1 Y1 and --z Z0 Z1 go together");
+    }
+    if (!options.room.empty()) {
+        const std::vector<double>& r = options.room;
+        if (!(r[0] < r[2]) || !(r[1] < r[3])) {
+            throw InputError("--room", "needs X0 < X1 and Y0 < Y1");
+        }
+        if (!(options.z[0] < options.z[1])) throw InputError("--z", "needs Z0 < Z1");
+        SceneRoom room;
+        room.id = options.room_id;
+        room.bounds = {r[0], r[1], r[2], r[3]};
+        room.z_range = {options.z[0], options.z[1]};
+        import.room = room;
+    }
+    import.min_cut_extent = options.min_cut_extent;
+    import.overlay = options.overlay;
+    import.exclude_classes = options.exclude_classes;
+    if (!options.quiet) {
+        import.progress = [](const std::string& line) {
+            std::cerr << "import: " << line << "\n";
+    };
+}
+const fs::path target(options.out);
+const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+std::error_code ec;
+if (!fs::is_directory(parent, ec)) {
+    throw InputError(options.out,
+                     "cannot write: folder '" + parent.string() + "' does not exist");
+}
+
+IfcImportResult result = import_ifc(options.ifc, import);
+for (const std::string& warning : result.warnings) std::cerr << warning << "\n";
+
+const fs::path staging =
+    parent / ("." + target.filename().string() + ".import-" + std::to_string(::getpid()));
+fs::remove_all(staging, ec);
+try {
+    fs::create_directories(staging);
+    int meshes = 0;
+    if (import.geometry == IfcGeometry::kMesh) {
+        fs::create_directories(staging / "meshes");
+        for (std::size_t i = 0; i < result.meshes.size(); ++i) {
+            const Element& e = result.scene.elements[i];
+            if (e.geometry.type != GeometryType::kMesh) continue;
+            write_bytes(staging / e.geometry.mesh_file, ply_bytes(result.meshes[i]));
+            ++meshes;
+        }
+    }
+    write_bytes(staging / options.manifest_name, manifest_yaml(result.scene));
+    commit(staging, target);
+    if (!options.quiet) {
+        std::cerr << "import: wrote " << (target / options.manifest_name).string() << ": "
+                  << result.scene.elements.size() << " elements";
+        if (meshes)
+            std::cerr << ", " << meshes << " meshes in " << (target / "meshes").string();
+        std::cerr << "\n";
+    }
+} catch (...) {
+    fs::remove_all(staging, ec);
+    throw;
+}
+}  // namespace
+
+void setup(CLI::App& app) {
+    auto options = std::make_shared<ImportOptions>();
+    CLI::App* command = app.add_subcommand(
+        "import",
+        "Turn an IFC2X3 building model into a deltaseek scene: every product with a body "
+        "becomes an element (id = GlobalId, IFC class, name), in metres with z up "
+        "whatever "
+        "the file's length unit. --geometry obb (default, paper mode) gives each product "
+        "a box in its own placement frame; aabb a world-aligned box (for comparison: it "
+        "inflates walls that are not on the world axes); mesh the product's triangles, "
+        "with the openings assimp cuts, written as PLY files (world frame, metres) next "
+        "to the manifest, each element still carrying its box. --room and --z cut the "
+        "scene to one room; --overlay adds elements (fit-out units) from a YAML file "
+        "holding `elements:` in the manifest's element schema. Writes DIR/nominal.yaml "
+        "(and DIR/meshes/) through a temporary folder, so a failure leaves nothing "
+        "behind. Exit status 2 on bad input: not an IFC file, IFC4 or later (assimp "
+        "reads "
+        "IFC2X3 only), a truncated file, an empty room.\n"
+        "Example (Hall B of the reference building):\n"
+        "  deltaseek import --ifc ERS_B_STRUCT.ifc --out hall_b --room 2.7 -6.55 10.1 "
+        "6.5 "
+        "--z -0.2 2.55 --room-id hall_b --overlay scenes/overlays/hall_b_fitout.yaml");
+    command->add_option("--ifc", options->ifc, "IFC2X3 file to read")->required();
+    command
+        ->add_option("--out", options->out,
+                     "Output folder (created; files of the same name in it are replaced)")
+        ->required();
+    command->add_option("--geometry", options->geometry, "obb (default), aabb or mesh")
+        ->check(CLI::IsMember({"obb", "aabb", "mesh"}))
+        ->capture_default_str();
+    command
+        ->add_option("--room", options->room,
+                     "Clip to the room X0 Y0 X1 Y1 (metres, world frame); needs --z")
+        ->expected(4);
+    command
+        ->add_option("--z", options->z, "Room height range Z0 Z1 (metres), with --room")
+        ->expected(2);
+    command->add_option("--room-id", options->room_id, "Room id written to source.room")
+        ->capture_default_str();
+    command
+        ->add_option("--min-cut-extent", options->min_cut_extent,
+                     "With --room: drop an element the room cuts to less than this "
+                     "along a cut axis (metres; a sliver of the next room)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    command->add_option("--overlay", options->overlay,
+                        "YAML file whose `elements:` are added after clipping");
+    command->add_option("--exclude-class", options->exclude_classes,
+                        "Leave out an IFC class (repeatable), e.g. IfcStairFlight");
+    command->add_option("--name", options->manifest_name, "Manifest file name in --out")
+        ->capture_default_str();
+    command->add_flag("--quiet", options->quiet,
+                      "No progress on stderr (warnings still)");
+    command->callback([options] { run(*options); });
+}
+
+const bool registered = register_command(60, setup);
+
+}  // namespace deltaseek::cli
+}  // namespace deltaseek::cli
