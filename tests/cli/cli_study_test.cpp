@@ -108,6 +108,10 @@ TEST(CliStudy, JsonContractAndOutFolder) {
     std::stringstream text;
     text << written.rdbuf();
     EXPECT_EQ(nlohmann::json::parse(text.str()), doc);
+    for (const char* name : {"study.csv", "study.md", "index.html", "figure_envelope.svg",
+                             "figure_pose_share.svg", "figure_distance.svg", "figure_room_map.svg"}) {
+        EXPECT_TRUE(std::filesystem::exists(out + "/" + name)) << name;
+    }
 }
 
 TEST(CliStudy, OptionsAndBadInput) {

@@ -1,0 +1,65 @@
+#include <cstdio>
+#include <string>
+
+#include "deltaseek/study_report.h"
+
+namespace deltaseek {
+namespace {
+
+// RFC 4180: ids may hold commas or quotes (IFC names do), so quote when needed.
+std::string cell(const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (const char c : text) {
+        if (c == '"') quoted += '"';
+        quoted += c;
+    }
+    return quoted + "\"";
+}
+
+std::string fixed(double value, int digits) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+    std::string out = buffer;
+    if (out.find_first_not_of("-0.") == std::string::npos && out[0] == '-')
+        out.erase(0, 1);
+    return out;
+}
+
+int admissible_poses(const StudyResult& result, Configuration configuration, int change) {
+    int sum = 0;
+    const auto add = [&](const Capability& capability) {
+        if (change < static_cast<int>(capability.admissible_counts.size())) {
+            sum += capability.admissible_counts[change];
+        }
+    };
+    if (configuration != Configuration::kWrist) add(result.chassis_capability);
+    if (configuration != Configuration::kChassis) add(result.wrist_capability);
+    return sum;
+}
+
+}  // namespace
+
+std::string study_csv(const StudyResult& result, const SceneBundle& bundle,
+                      const Robot& robot) {
+    (void)bundle;
+    (void)robot;
+    std::string csv =
+        "configuration,deviation,class,type,detected,distance_m,resolved_by,"
+        "best_visible_fraction,miss,admissible_poses\n";
+    for (const ConfigurationResult& r : result.configurations) {
+        for (int c = 0; c < static_cast<int>(r.outcomes.size()); ++c) {
+            const ChangeOutcome& o = r.outcomes[c];
+            csv += std::string(to_string(r.configuration)) + "," + cell(o.change_id) +
+                   "," + cell(o.observability_class) + "," + to_string(o.type) + "," +
+                   (o.detected ? "true" : "false") + "," +
+                   (o.distance ? fixed(*o.distance, 4) : "") + "," +
+                   (o.resolved_by ? to_string(*o.resolved_by) : "") + "," +
+                   fixed(o.best_visibility, 4) + "," + cell(o.miss) + "," +
+                   std::to_string(admissible_poses(result, r.configuration, c)) + "\n";
+        }
+    }
+    return csv;
+}
+
+}  // namespace deltaseek

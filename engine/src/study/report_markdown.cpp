@@ -1,0 +1,487 @@
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "deltaseek/study_report.h"
+
+namespace deltaseek {
+namespace {
+
+std::string fixed(double value, int digits) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+    std::string out = buffer;
+    // -0.00 reads as a sign error.
+    if (out.find_first_not_of("-0.") == std::string::npos && out[0] == '-')
+        out.erase(0, 1);
+    return out;
+}
+
+std::string metres(const std::optional<double>& value, int digits = 2) {
+    return value ? fixed(*value, digits) : "—";
+}
+
+// Ids and names may hold Markdown punctuation (IFC GlobalIds hold '_' and '$'):
+// backslash-escape what would start emphasis, code, links, HTML or a table cell. An
+// underscore inside a word never emphasises, so "hall_b" stays as it is.
+std::string md(const std::string& text) {
+    const auto is_word = [&](std::size_t i) {
+        return i < text.size() && std::isalnum(static_cast<unsigned char>(text[i])) != 0;
+    };
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        const bool escape =
+            c == '_' ? !(i > 0 && is_word(i - 1) && is_word(i + 1))
+                     : std::string_view("\\`*[]<>|&#").find(c) != std::string_view::npos;
+        if (escape) out += '\\';
+        out += c == '\n' ? ' ' : c;
+    }
+    return out;
+}
+
+std::string class_name(const std::string& observability_class) {
+    return observability_class.empty() ? "unclassified" : observability_class;
+}
+
+bool uses(Configuration configuration, Sensor sensor) {
+    return configuration == Configuration::kBoth ||
+           (configuration == Configuration::kChassis) == (sensor == Sensor::kChassis);
+}
+
+const Capability& capability_of(const StudyResult& result, Sensor sensor) {
+    return sensor == Sensor::kChassis ? result.chassis_capability
+                                      : result.wrist_capability;
+}
+
+bool has_count(const Capability& capability, int change) {
+    return change < static_cast<int>(capability.admissible_counts.size());
+}
+
+// "14 of 240 chassis poses", "0 of 240 chassis and 35 of 1200 wrist poses".
+std::string admissible_text(const StudyResult& result, Configuration configuration,
+                            int change) {
+    std::vector<std::string> parts;
+    for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
+        if (!uses(configuration, sensor)) continue;
+        const Capability& capability = capability_of(result, sensor);
+        const std::string count =
+            has_count(capability, change)
+                ? std::to_string(capability.admissible_counts[change])
+                : "?";
+        parts.push_back(count + " of " + std::to_string(capability.poses.size()) + " " +
+                        to_string(sensor));
+    }
+    std::string out;
+    for (std::size_t i = 0; i < parts.size(); ++i)
+        out += (i == 0 ? "" : " and ") + parts[i];
+    return out + " poses";
+}
+
+// The best V any pose of the configuration's camera(s) reaches in the exhaustive sweep.
+double best_over_poses(const StudyResult& result, Configuration configuration,
+                       int change) {
+    double best = 0.0;
+    for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
+        const Capability& capability = capability_of(result, sensor);
+        if (uses(configuration, sensor) &&
+            change < static_cast<int>(capability.best.size())) {
+            best = std::max(best, capability.best[change]);
+        }
+    }
+    return best;
+}
+
+std::string miss_text(const ChangeOutcome& outcome, const StudyResult& result,
+                      Configuration configuration, int change) {
+    if (outcome.miss == "capability") {
+        return "capability limit — admissible from " +
+               admissible_text(result, configuration, change) +
+               ", so no route could observe it (best V over all of them " +
+               fixed(best_over_poses(result, configuration, change), 3) + ")";
+    }
+    if (outcome.miss == "routing") {
+        return "routing outcome — admissible from " +
+               admissible_text(result, configuration, change) +
+               ", the route did not reach one (best V along the route " +
+               fixed(outcome.best_visibility, 3) + ")";
+    }
+    return outcome.miss.empty() ? "not observed" : md(outcome.miss);
+}
+
+std::string miss_cell(const ChangeOutcome& outcome) {
+    if (outcome.detected) return "—";
+    if (outcome.miss == "capability") return "capability limit";
+    if (outcome.miss == "routing") return "routing outcome";
+    return md(outcome.miss);
+}
+
+int admissible_sum(const StudyResult& result, Configuration configuration, int change) {
+    int sum = 0;
+    for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
+        const Capability& capability = capability_of(result, sensor);
+        if (uses(configuration, sensor) && has_count(capability, change)) {
+            sum += capability.admissible_counts[change];
+        }
+    }
+    return sum;
+}
+
+std::string posture_name(const Robot& robot, int posture) {
+    if (posture < 0 || posture >= static_cast<int>(robot.postures.size())) return "—";
+    return md(robot.postures[posture].name);
+}
+
+// Classes in order of first appearance.
+std::vector<std::string> classes_of(const std::vector<ChangeOutcome>& outcomes) {
+    std::vector<std::string> classes;
+    for (const ChangeOutcome& o : outcomes) {
+        const std::string name = class_name(o.observability_class);
+        bool seen = false;
+        for (const std::string& c : classes) seen = seen || c == name;
+        if (!seen) classes.push_back(name);
+    }
+    return classes;
+}
+
+std::string class_tally(const std::vector<ChangeOutcome>& outcomes) {
+    std::string out;
+    for (const std::string& c : classes_of(outcomes)) {
+        int total = 0, observed = 0;
+        for (const ChangeOutcome& o : outcomes) {
+            if (class_name(o.observability_class) != c) continue;
+            ++total;
+            observed += o.detected ? 1 : 0;
+        }
+        if (!out.empty()) out += ", ";
+        out += md(c) + " " + std::to_string(observed) + "/" + std::to_string(total);
+    }
+    return out;
+}
+
+const ConfigurationResult* find_configuration(const StudyResult& result,
+                                              Configuration configuration) {
+    for (const ConfigurationResult& r : result.configurations) {
+        if (r.configuration == configuration) return &r;
+    }
+    return nullptr;
+}
+
+void results_section(std::string& out, const StudyResult& result) {
+    out += "## Results\n\n";
+    if (result.configurations.empty()) {
+        out += "No route configuration was run.\n\n";
+        return;
+    }
+    for (const ConfigurationResult& r : result.configurations) {
+        const std::string name = to_string(r.configuration);
+        out += "- **" + name + "** route: observed " + std::to_string(r.detected) +
+               " of " + std::to_string(r.outcomes.size()) + " changes";
+        if (!r.outcomes.empty()) out += " (" + class_tally(r.outcomes) + ")";
+        out += "; " + std::to_string(r.route.stations.size()) + " stations, " +
+               fixed(r.route.budget_used, 1) + " m driven";
+        if (result.budget > 0.0)
+            out += " of the " + fixed(result.budget, 1) + " m budget";
+        out += ".\n";
+        for (int c = 0; c < static_cast<int>(r.outcomes.size()); ++c) {
+            const ChangeOutcome& o = r.outcomes[c];
+            if (o.detected) continue;
+            out += "  - " + md(o.change_id) + ": " +
+                   miss_text(o, result, r.configuration, c) + ".\n";
+        }
+    }
+    out += "\n";
+    const ConfigurationResult* chassis =
+        find_configuration(result, Configuration::kChassis);
+    const ConfigurationResult* wrist = find_configuration(result, Configuration::kWrist);
+    if (result.median_chassis && result.median_wrist && chassis != nullptr &&
+        wrist != nullptr) {
+        int both = 0;
+        for (std::size_t c = 0;
+             c < chassis->outcomes.size() && c < wrist->outcomes.size(); ++c) {
+            both += chassis->outcomes[c].detected && wrist->outcomes[c].detected ? 1 : 0;
+        }
+        out +=
+            "Over the " + std::to_string(both) +
+            " changes both the chassis and the wrist routes observe, the median drivable "
+            "distance to first observation is " +
+            fixed(*result.median_wrist, 1) + " m (wrist) against " +
+            fixed(*result.median_chassis, 1) + " m (chassis).\n\n";
+    }
+    out +=
+        "A change counts as observed at the first route station whose evidence reaches "
+        "V ≥ " +
+        fixed(kAdmissibleVisibility, 2) +
+        " (V: share of the element's surface samples visible). A miss is a "
+        "**capability limit** when no candidate pose of the configuration's camera(s) "
+        "observes the change at all, and a **routing outcome** when such poses exist "
+        "but the greedy route, planned on the nominal model, did not visit one.\n\n";
+}
+
+void outcome_tables(std::string& out, const StudyResult& result, const Robot& robot) {
+    out += "## Changes per configuration\n\n";
+    for (const ConfigurationResult& r : result.configurations) {
+        out += "### " + std::string(to_string(r.configuration)) + "\n\n";
+        out +=
+            "| Change | Class | Type | Observed | Distance (m) | Station | Resolved by | "
+            "Best V | Miss | Admissible poses |\n";
+        out += "|---|---|---|---|---:|---:|---|---:|---|---:|\n";
+        for (int c = 0; c < static_cast<int>(r.outcomes.size()); ++c) {
+            const ChangeOutcome& o = r.outcomes[c];
+            out += "| " + md(o.change_id) + " | " +
+                   md(class_name(o.observability_class)) + " | " + to_string(o.type) +
+                   " | " + (o.detected ? "yes" : "no") + " | " + metres(o.distance) +
+                   " | " + (o.station ? std::to_string(*o.station + 1) : "—") + " | " +
+                   (o.resolved_by ? to_string(*o.resolved_by) : "—") + " | " +
+                   fixed(o.best_visibility, 3) + " | " + miss_cell(o) + " | " +
+                   std::to_string(admissible_sum(result, r.configuration, c)) + " |\n";
+        }
+        out += "\n";
+    }
+    (void)robot;
+}
+
+void capability_table(std::string& out, const StudyResult& result,
+                      const SceneBundle& bundle) {
+    const Capability& chassis = result.chassis_capability;
+    const Capability& wrist = result.wrist_capability;
+    out += "## Capability (exhaustive)\n\n";
+    out +=
+        "Every distinct candidate pose of each camera, scored against the actual scene: "
+        "how many observe each change with V ≥ " +
+        fixed(kAdmissibleVisibility, 2) + ", and the best V any of them reaches.\n\n";
+    const std::string nc = std::to_string(chassis.poses.size());
+    const std::string nw = std::to_string(wrist.poses.size());
+    out += "| Change | Class | Chassis poses (of " + nc +
+           ") | Chassis share | Chassis best V | "
+           "Wrist poses (of " +
+           nw + ") | Wrist share | Wrist best V |\n";
+    out += "|---|---|---:|---:|---:|---:|---:|---:|\n";
+    const auto share = [](const Capability& cap, int c) {
+        if (cap.poses.empty() || !has_count(cap, c)) return std::string("—");
+        return fixed(100.0 * cap.admissible_counts[c] / cap.poses.size(), 1) + " %";
+    };
+    const auto count = [](const Capability& cap, int c) {
+        return has_count(cap, c) ? std::to_string(cap.admissible_counts[c])
+                                 : std::string("—");
+    };
+    const auto best = [](const Capability& cap, int c) {
+        return c < static_cast<int>(cap.best.size()) ? fixed(cap.best[c], 3)
+                                                     : std::string("—");
+    };
+    for (int c = 0; c < static_cast<int>(bundle.scenario.changes.size()); ++c) {
+        const Change& change = bundle.scenario.changes[c];
+        out += "| " + md(change.id) + " | " + md(class_name(change.observability_class)) +
+               " | " + count(chassis, c) + " | " + share(chassis, c) + " | " +
+               best(chassis, c) + " | " + count(wrist, c) + " | " + share(wrist, c) +
+               " | " + best(wrist, c) + " |\n";
+    }
+    out += "\n";
+}
+
+void medians_section(std::string& out, const StudyResult& result) {
+    out += "## Distance to first observation\n\n";
+    out +=
+        "Drivable metres along the route from its first station (the drive from the "
+        "start "
+        "to the first station counts against the budget, not here).\n\n";
+    if (result.median_chassis && result.median_wrist) {
+        out +=
+            "- Median, changes observed by both the chassis and the wrist routes: "
+            "chassis " +
+            fixed(*result.median_chassis, 2) + " m, wrist " +
+            fixed(*result.median_wrist, 2) + " m.\n\n";
+    } else {
+        out +=
+            "- Median: none (no change is observed by both the chassis and the wrist "
+            "routes).\n\n";
+    }
+}
+
+void paths_section(std::string& out, const StudyResult& result) {
+    const PathStatistics& p = result.paths;
+    out += "## Path statistics\n\n";
+    out +=
+        "Drivable over straight-line distance between every pair of candidate positions "
+        "(occupancy grid " +
+        fixed(p.resolution, 2) + " m, obstacles inflated by " + fixed(p.inflation, 3) +
+        " m).\n\n";
+    out += "- Pairs: " + std::to_string(p.pairs) +
+           " (left out: " + std::to_string(p.unreachable_pairs) + " unreachable, " +
+           std::to_string(p.coincident_pairs) + " coincident).\n";
+    out += "- Ratio: mean " + fixed(p.mean_ratio, 3) + ", SD " + fixed(p.sd_ratio, 3) +
+           ", min " + fixed(p.min_ratio, 3) + ", max " + fixed(p.max_ratio, 3);
+    const int n = static_cast<int>(result.candidates.positions.size());
+    if (p.max_pair_first >= 0 && p.max_pair_second >= 0 && p.max_pair_first < n &&
+        p.max_pair_second < n) {
+        const Eigen::Vector2d& a = result.candidates.positions[p.max_pair_first];
+        const Eigen::Vector2d& b = result.candidates.positions[p.max_pair_second];
+        out += " (between (" + fixed(a.x(), 3) + ", " + fixed(a.y(), 3) + ") and (" +
+               fixed(b.x(), 3) + ", " + fixed(b.y(), 3) + "))";
+    }
+    out += ".\n\n";
+}
+
+void envelope_section(std::string& out, const StudyResult& result) {
+    const EnvelopeReport& e = result.envelope;
+    out += "## Vertical sensing envelope\n\n";
+    out += "Highest world z each camera sees at the " + fixed(e.far, 2) +
+           " m axial cutoff: z_max = h + far · (cos p · t − sin p), h the camera height, "
+           "p its "
+           "pitch below the horizon, t the tangent of the half-angle of its image axis "
+           "nearest "
+           "vertical.\n\n";
+    out +=
+        "| Camera | Height (m) | Pitch (rad) | tan half-angle | Reach (m) | Numeric "
+        "reach (m) |\n";
+    out += "|---|---:|---:|---:|---:|---:|\n";
+    const auto row = [&](const std::string& name, const CameraEnvelope& c) {
+        out += "| " + md(name) + " | " + fixed(c.height, 4) + " | " + fixed(c.pitch, 4) +
+               " | " + fixed(c.tan_half, 4) + " | " + fixed(c.reach, 4) + " | " +
+               fixed(c.numeric_reach, 4) + " |\n";
+    };
+    row("chassis", e.chassis);
+    for (const CameraEnvelope& w : e.wrist) row("wrist, " + w.name, w);
+    out += "\n";
+    out += "- Chassis reach: " + fixed(e.chassis.reach, 4) + " m.\n";
+    out += "- Wrist reach (best posture): " + fixed(e.wrist_reach, 4) + " m.\n";
+    out += "- Ceiling: " +
+           (e.ceiling ? fixed(*e.ceiling, 4) + " m" : std::string("none found")) + ".\n";
+    if (e.band) {
+        out += "- Wrist-only band between the chassis reach and the ceiling: " +
+               fixed(*e.band, 4) + " m.\n";
+    }
+    for (const HeightChange& h : e.height_changes) {
+        const double mm = 1000.0 * h.above_chassis;
+        out += "- " + md(h.id) + ": bottom at " + fixed(h.bottom, 4) + " m, " +
+               fixed(mm < 0.0 ? -mm : mm, 1) + " mm " + (mm >= 0.0 ? "above" : "below") +
+               " the chassis reach.\n";
+    }
+    out += "- Closed form against numeric far-plane sampling: max difference " +
+           fixed(1000.0 * e.numeric_max_error, 2) + " mm.\n\n";
+}
+
+std::optional<Eigen::Vector2d> station_xy(const StudyResult& result,
+                                          const RouteStation& station) {
+    if (station.viewpoint < 0 ||
+        station.viewpoint >= static_cast<int>(result.viewpoints.size())) {
+        return std::nullopt;
+    }
+    const int b = result.viewpoints[station.viewpoint].base_pose;
+    if (b < 0 || b >= static_cast<int>(result.candidates.base_poses.size()))
+        return std::nullopt;
+    return result.candidates.base_poses[b].xy;
+}
+
+void routes_section(std::string& out, const StudyResult& result, const Robot& robot) {
+    out += "## Routes\n\n";
+    out += "Greedy open-loop routes planned on the nominal model from the start (" +
+           fixed(result.start.x(), 3) + ", " + fixed(result.start.y(), 3) +
+           "); cumulative distances count from the first station.\n\n";
+    for (const ConfigurationResult& r : result.configurations) {
+        out += "### " + std::string(to_string(r.configuration)) + " route\n\n";
+        // Stops: runs of stations at one base position, as numbered on the room map.
+        std::vector<int> stop_of(r.route.stations.size(), 0);
+        int stops = 0;
+        std::optional<Eigen::Vector2d> previous;
+        for (std::size_t s = 0; s < r.route.stations.size(); ++s) {
+            const std::optional<Eigen::Vector2d> xy =
+                station_xy(result, r.route.stations[s]);
+            if (xy && (!previous || (*xy - *previous).norm() > 1e-9)) {
+                ++stops;
+                previous = xy;
+            }
+            stop_of[s] = stops;
+        }
+        out += std::to_string(r.route.stations.size()) + " stations at " +
+               std::to_string(stops) + " stops, " + fixed(r.route.budget_used, 2) +
+               " m driven (the drive from the start included)";
+        if (!r.route.unreachable_viewpoints.empty()) {
+            out += "; " + std::to_string(r.route.unreachable_viewpoints.size()) +
+                   " viewpoints unreachable from the start";
+        }
+        out += ".";
+        if (r.configuration == Configuration::kChassis) {
+            out +=
+                " Viewpoints are base pose x arm posture for every configuration and the "
+                "chassis camera does not move with the arm, so a chassis route may take "
+                "one camera pose more than once.";
+        }
+        out += "\n\n";
+        if (r.route.stations.empty()) continue;
+        out +=
+            "| # | Stop | Base x (m) | Base y (m) | Yaw (rad) | Posture | Step (m) | "
+            "Cumulative (m) | Gain (bits) | First observed here |\n";
+        out += "|---:|---:|---:|---:|---:|---|---:|---:|---:|---|\n";
+        for (int s = 0; s < static_cast<int>(r.route.stations.size()); ++s) {
+            const RouteStation& station = r.route.stations[s];
+            std::string x = "—", y = "—", yaw = "—", posture = "—";
+            if (station.viewpoint >= 0 &&
+                station.viewpoint < static_cast<int>(result.viewpoints.size())) {
+                const Viewpoint& v = result.viewpoints[station.viewpoint];
+                posture = posture_name(robot, v.posture);
+                if (v.base_pose >= 0 &&
+                    v.base_pose < static_cast<int>(result.candidates.base_poses.size())) {
+                    const BasePose& base = result.candidates.base_poses[v.base_pose];
+                    x = fixed(base.xy.x(), 3);
+                    y = fixed(base.xy.y(), 3);
+                    yaw = fixed(base.yaw, 4);
+                }
+            }
+            std::string firsts;
+            for (const ChangeOutcome& o : r.outcomes) {
+                if (!o.station || *o.station != s) continue;
+                firsts += (firsts.empty() ? "" : ", ") + md(o.change_id);
+                if (o.resolved_by)
+                    firsts += std::string(" (") + to_string(*o.resolved_by) + ")";
+            }
+            out += "| " + std::to_string(s + 1) + " | " + std::to_string(stop_of[s]) +
+                   " | " + x + " | " + y + " | " + yaw + " | " + posture + " | " +
+                   fixed(station.step, 2) + " | " + fixed(station.cumulative, 2) + " | " +
+                   fixed(station.gain, 3) + " | " + (firsts.empty() ? "—" : firsts) +
+                   " |\n";
+        }
+        out += "\n";
+    }
+}
+
+}  // namespace
+
+std::string study_markdown(const StudyResult& result, const SceneBundle& bundle,
+                           const Robot& robot) {
+    std::string out;
+    const std::string scene = result.scene_name.empty() ? bundle.name : result.scene_name;
+    out += "# deltaseek study: " + md(scene) + "\n\n";
+    out += "Which of the " + std::to_string(bundle.scenario.changes.size()) +
+           " as-built changes";
+    if (!bundle.scenario.id.empty()) out += " of scenario " + md(bundle.scenario.id);
+    out +=
+        " a robot finds with its chassis camera, its wrist camera, or both, along a "
+        "budgeted route planned on the nominal model";
+    if (!robot.name.empty()) out += " (robot " + md(robot.name) + ")";
+    out += ". Candidate poses: " + std::to_string(result.candidates.positions.size()) +
+           " positions, " + std::to_string(result.candidates.base_poses.size()) +
+           " base poses, " + std::to_string(result.chassis_capability.poses.size()) +
+           " distinct chassis and " +
+           std::to_string(result.wrist_capability.poses.size()) +
+           " wrist camera poses (" + std::to_string(robot.postures.size()) +
+           " arm postures).\n\n";
+
+    results_section(out, result);
+    outcome_tables(out, result, robot);
+    capability_table(out, result, bundle);
+    medians_section(out, result);
+    paths_section(out, result);
+    envelope_section(out, result);
+    routes_section(out, result, robot);
+
+    out += "## Figures\n\n";
+    for (const Figure& figure : study_figures(result, bundle, robot)) {
+        out += "![" + md(figure.title) + "](" + figure.file_name + ")\n\n";
+    }
+    return out;
+}
+
+}  // namespace deltaseek
