@@ -1,7 +1,10 @@
 #include "deltaseek/drivable_distance.h"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <queue>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -9,6 +12,9 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "deltaseek/manifest.h"
+#include "test_paths.h"
 
 namespace deltaseek {
 namespace {
@@ -263,6 +269,149 @@ TEST(DrivableDistance, MatchesRelaxationOnRandomGridsAndIsSymmetric) {
     }
 }
 
+// Independent check, bit for bit: the binary-heap Dijkstra the module used before
+// the bucket queue (std::priority_queue, lazy deletion, integer step counts),
+// written out plainly with bounds checks instead of a padded grid.
+std::vector<double> binary_heap_field(const OccupancyGrid& grid, const GridCell& source) {
+    const double inf = std::numeric_limits<double>::infinity();
+    const int n = grid.cell_count();
+    std::vector<double> key(n, inf);
+    std::vector<int> edges(n, 0);
+    std::vector<int> diagonals(n, 0);
+    std::vector<char> settled(n, 0);
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
+    key[grid.index(source)] = 0.0;
+    queue.push({0.0, grid.index(source)});
+    while (!queue.empty()) {
+        const int i = queue.top().second;
+        queue.pop();
+        if (settled[i]) continue;
+        settled[i] = 1;
+        const GridCell c = grid.cell_at(i);
+        for (int dr = -1; dr <= 1; ++dr) {
+            for (int dc = -1; dc <= 1; ++dc) {
+                const GridCell m{c.row + dr, c.col + dc};
+                if ((dr == 0 && dc == 0) || grid.is_occupied(m)) continue;
+                const int j = grid.index(m);
+                if (settled[j]) continue;
+                const bool diagonal = dr != 0 && dc != 0;
+                const int e = edges[i] + (diagonal ? 0 : 1);
+                const int d = diagonals[i] + (diagonal ? 1 : 0);
+                const double candidate =
+                    static_cast<double>(e) + static_cast<double>(d) * kSqrt2;
+                if (candidate < key[j]) {
+                    key[j] = candidate;
+                    edges[j] = e;
+                    diagonals[j] = d;
+                    queue.push({candidate, j});
+                }
+            }
+        }
+    }
+    std::vector<double> field(n, inf);
+    for (int i = 0; i < n; ++i) {
+        if (settled[i]) field[i] = grid.resolution() * key[i];
+    }
+    return field;
+}
+
+// A serpentine maze: walls across every other row pair, with the gap alternating
+// between the two ends, so paths are long (keys in the thousands of steps).
+OccupancyGrid serpentine(int rows, int cols, double resolution) {
+    std::vector<std::uint8_t> cells(static_cast<std::size_t>(rows) * cols, 0);
+    for (int row = 2, k = 0; row < rows; row += 3, ++k) {
+        for (int col = 0; col < cols; ++col) {
+            const bool gap = k % 2 == 0 ? col >= cols - 2 : col < 2;
+            if (!gap) cells[static_cast<std::size_t>(row) * cols + col] = 1;
+        }
+    }
+    return OccupancyGrid::from_cells({0.5, -3.0}, resolution, rows, cols, cells);
+}
+
+TEST(DrivableDistance, FieldMatchesBinaryHeapBitForBit) {
+    std::mt19937 rng(19);
+    struct Case {
+        int rows;
+        int cols;
+        double occupied;
+        double resolution;
+    };
+    const Case cases[] = {{1, 1, 0.0, 0.06},   {1, 40, 0.0, 0.06}, {37, 1, 0.1, 0.5},
+                          {30, 30, 0.0, 0.06}, {25, 41, 0.2, 0.1}, {64, 48, 0.35, 0.06},
+                          {50, 50, 0.45, 1.0}, {90, 70, 0.3, 0.06}};
+    for (const Case& c : cases) {
+        std::bernoulli_distribution occupied(c.occupied);
+        std::vector<std::uint8_t> cells(static_cast<std::size_t>(c.rows) * c.cols);
+        for (auto& cell : cells) cell = occupied(rng) ? 1 : 0;
+        const DrivableDistance distance(
+            OccupancyGrid::from_cells({1.0, -2.0}, c.resolution, c.rows, c.cols, cells));
+        const OccupancyGrid& grid = distance.grid();
+        std::vector<GridCell> free;
+        for (int i = 0; i < grid.cell_count(); ++i) {
+            if (grid.is_free(grid.cell_at(i))) free.push_back(grid.cell_at(i));
+        }
+        if (free.empty()) continue;
+        std::uniform_int_distribution<std::size_t> pick(0, free.size() - 1);
+        for (int k = 0; k < 4; ++k) {
+            const GridCell source = free[pick(rng)];
+            EXPECT_EQ(*distance.field(source), binary_heap_field(grid, source))
+                << c.rows << " x " << c.cols << " source " << source.row << ", "
+                << source.col;
+        }
+    }
+}
+
+TEST(DrivableDistance, SerpentineMatchesBinaryHeapAndRelaxation) {
+    const DrivableDistance distance(serpentine(62, 45, 0.06));
+    const OccupancyGrid& grid = distance.grid();
+    double longest = 0.0;
+    for (const GridCell source : {GridCell{0, 0}, GridCell{30, 44}, GridCell{61, 20}}) {
+        ASSERT_TRUE(grid.is_free(source));
+        const std::vector<double>& got = *distance.field(source);
+        EXPECT_EQ(got, binary_heap_field(grid, source));
+        const std::vector<double> relaxed = relaxed_field(grid, source);
+        for (int i = 0; i < grid.cell_count(); ++i) {
+            if (std::isinf(relaxed[i])) {
+                EXPECT_TRUE(std::isinf(got[i])) << "cell " << i;
+            } else {
+                EXPECT_NEAR(got[i], relaxed[i], 1e-9) << "cell " << i;
+                longest = std::max(longest, got[i]);
+            }
+        }
+    }
+    EXPECT_GT(longest, 0.06 * 800);  // the maze is long: > 800 steps end to end
+}
+
+TEST(DrivableDistance, VeryLongPathsKeepExactValues) {
+    // ~80,000 edge steps end to end (200 corridors of ~400 cells; a shortest path
+    // takes a diagonal only to change rows, so < 2 * 602 of them): more than 65,535,
+    // so the field is stored as doubles.
+    const DrivableDistance distance(serpentine(602, 400, 0.06));
+    const OccupancyGrid& grid = distance.grid();
+    const std::vector<double>& got = *distance.field({0, 0});
+    EXPECT_EQ(got, binary_heap_field(grid, {0, 0}));
+    EXPECT_GT(got[grid.index({601, 0})], 0.06 * (65535 + 2 * 602 * kSqrt2));
+}
+
+TEST(DrivableDistance, HallBFieldsMatchBinaryHeapBitForBit) {
+    const DrivableDistance distance{
+        OccupancyGrid(load_manifest(test::hall_b_dir() + "/nominal.yaml"))};
+    const OccupancyGrid& grid = distance.grid();
+    ASSERT_EQ(grid.rows(), 269);
+    ASSERT_EQ(grid.cols(), 181);
+    std::mt19937 rng(3);
+    std::uniform_int_distribution<int> cell(0, grid.cell_count() - 1);
+    int checked = 0;
+    while (checked < 6) {
+        const GridCell source = grid.cell_at(cell(rng));
+        if (grid.is_occupied(source)) continue;
+        EXPECT_EQ(*distance.field(source), binary_heap_field(grid, source))
+            << "source " << source.row << ", " << source.col;
+        ++checked;
+    }
+}
+
 TEST(DrivableDistance, CachesOneFieldPerSourceCell) {
     const DrivableDistance distance(open_grid(20, 20, 0.1));
     EXPECT_EQ(distance.cached_fields(), 0u);
@@ -275,7 +424,8 @@ TEST(DrivableDistance, CachesOneFieldPerSourceCell) {
     EXPECT_EQ(distance.cached_fields(), 0u);
 
     // A budget of two fields keeps the newest two; none keeps none; values agree.
-    const std::size_t field_bytes = 400 * sizeof(double);
+    // Fields with short paths are stored at 2 bytes a cell (drivable_distance.h).
+    const std::size_t field_bytes = 400 * sizeof(std::uint16_t);
     const DrivableDistance small(open_grid(20, 20, 0.1),
                                  {.cache_bytes = 2 * field_bytes});
     const DrivableDistance none(open_grid(20, 20, 0.1), {.cache_bytes = 0});
@@ -286,6 +436,20 @@ TEST(DrivableDistance, CachesOneFieldPerSourceCell) {
         EXPECT_EQ(*none.distance(from, {1.9, 1.9}), *distance.distance(from, {1.9, 1.9}));
     }
     EXPECT_EQ(small.cached_fields(), 2u);
+    EXPECT_EQ(none.cached_fields(), 0u);
+
+    // field() is kept with its entry: the same vector on every call, and it counts
+    // 8 bytes a cell against the budget (here it pushes the other field out).
+    const GridCell newest = small.grid().nearest_cell({0.4, 0.0});
+    const auto first = small.field(newest);
+    EXPECT_EQ(small.field(newest), first);
+    EXPECT_EQ((*first)[small.grid().index({19, 19})],
+              *distance.distance({0.4, 0.0}, {1.9, 1.9}));
+    EXPECT_EQ(small.cached_fields(), 2u);
+    (void)small.distance({1.0, 1.0}, {1.9, 1.9});
+    EXPECT_EQ(small.cached_fields(), 1u);
+    const auto uncached = none.field(newest);
+    EXPECT_EQ(*uncached, *first);
     EXPECT_EQ(none.cached_fields(), 0u);
 }
 

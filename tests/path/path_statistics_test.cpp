@@ -1,6 +1,11 @@
 #include "deltaseek/path_statistics.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
+#include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -23,6 +28,20 @@ OccupancyGrid grid_from_text(const std::vector<std::string>& rows) {
     return OccupancyGrid::from_cells(
         Eigen::Vector2d::Zero(), 1.0, static_cast<int>(rows.size()),
         static_cast<int>(rows.front().size()), std::move(cells));
+}
+
+void expect_identical(const PathStatistics& got, const PathStatistics& expected) {
+    EXPECT_EQ(got.pairs, expected.pairs);
+    EXPECT_EQ(got.unreachable_pairs, expected.unreachable_pairs);
+    EXPECT_EQ(got.coincident_pairs, expected.coincident_pairs);
+    EXPECT_EQ(got.mean_ratio, expected.mean_ratio);  // exactly
+    EXPECT_EQ(got.sd_ratio, expected.sd_ratio);
+    EXPECT_EQ(got.min_ratio, expected.min_ratio);
+    EXPECT_EQ(got.max_ratio, expected.max_ratio);
+    EXPECT_EQ(got.max_pair_first, expected.max_pair_first);
+    EXPECT_EQ(got.max_pair_second, expected.max_pair_second);
+    EXPECT_EQ(got.resolution, expected.resolution);
+    EXPECT_EQ(got.inflation, expected.inflation);
 }
 
 std::string hall_b_manifest() { return test::hall_b_dir() + "/nominal.yaml"; }
@@ -88,6 +107,122 @@ TEST(PathStatistics, LeavesOutUnreachableAndCoincidentPairs) {
     EXPECT_EQ(none.max_pair_first, -1);
 }
 
+// Brute force: every pair's grid distance by relaxation to a fixed point over plain
+// double sums (no Dijkstra, no cache), on random grids with walls, snapped points,
+// unreachable pockets and coincident positions; any thread count gives the same.
+std::vector<double> relaxed_field(const OccupancyGrid& grid, const GridCell& source) {
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> d(grid.cell_count(), inf);
+    d[grid.index(source)] = 0.0;
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (int i = 0; i < grid.cell_count(); ++i) {
+            const GridCell c = grid.cell_at(i);
+            if (grid.is_occupied(c)) continue;
+            for (int dr = -1; dr <= 1; ++dr) {
+                for (int dc = -1; dc <= 1; ++dc) {
+                    const GridCell n{c.row + dr, c.col + dc};
+                    if ((dr == 0 && dc == 0) || grid.is_occupied(n)) continue;
+                    const double step =
+                        grid.resolution() * (dr != 0 && dc != 0 ? kSqrt2 : 1.0);
+                    if (d[grid.index(n)] + step < d[i] - 1e-12) {
+                        d[i] = d[grid.index(n)] + step;
+                        changed = true;
+                    }
+                }
+            }
+        }
+    }
+    return d;
+}
+
+TEST(PathStatistics, MatchesBruteForceAtAnyThreadCount) {
+    std::mt19937 rng(23);
+    for (int trial = 0; trial < 4; ++trial) {
+        const int rows = 30;
+        const int cols = 26;
+        const double resolution = 0.1;
+        std::bernoulli_distribution occupied(0.25);
+        std::vector<std::uint8_t> cells(rows * cols);
+        for (auto& c : cells) c = occupied(rng) ? 1 : 0;
+        for (int row = 0; row < rows; ++row) cells[row * cols + 13] = 1;  // a wall
+        const DrivableDistance distance(
+            OccupancyGrid::from_cells({0.0, 0.0}, resolution, rows, cols, cells),
+            {.snap_radius = 0.25});
+        const OccupancyGrid& grid = distance.grid();
+        std::uniform_real_distribution<double> x(-0.1, 2.6);
+        std::uniform_real_distribution<double> y(-0.1, 3.0);
+        std::vector<Eigen::Vector2d> positions;
+        for (int k = 0; k < 24; ++k) positions.emplace_back(x(rng), y(rng));
+        positions.push_back(positions[3]);                                  // coincident
+        positions.emplace_back(positions[5] + Eigen::Vector2d(0.01, 0.0));  // same cell
+
+        // Brute force, the documented rules written out.
+        std::vector<double> ratios;
+        int unreachable = 0;
+        int coincident = 0;
+        for (std::size_t i = 0; i < positions.size(); ++i) {
+            const std::optional<GridLocation> a = distance.locate(positions[i]);
+            const std::vector<double> field =
+                a ? relaxed_field(grid, a->free_cell) : std::vector<double>();
+            for (std::size_t j = i + 1; j < positions.size(); ++j) {
+                const double straight = (positions[i] - positions[j]).norm();
+                if (straight == 0.0) {
+                    ++coincident;
+                    continue;
+                }
+                const std::optional<GridLocation> b = distance.locate(positions[j]);
+                std::optional<double> drivable;
+                if (a && b && a->cell == b->cell) {
+                    drivable = straight;
+                } else if (a && b && !std::isinf(field[grid.index(b->free_cell)])) {
+                    drivable = a->snap + field[grid.index(b->free_cell)] + b->snap;
+                }
+                if (!drivable) {
+                    ++unreachable;
+                    continue;
+                }
+                ratios.push_back(*drivable / straight);
+            }
+        }
+        ASSERT_FALSE(ratios.empty());
+        double mean = 0.0;
+        for (const double r : ratios) mean += r;
+        mean /= static_cast<double>(ratios.size());
+        double squares = 0.0;
+        for (const double r : ratios) squares += (r - mean) * (r - mean);
+        const double sd = std::sqrt(squares / static_cast<double>(ratios.size()));
+
+        const PathStatistics stats = path_statistics(positions, distance);
+        EXPECT_EQ(stats.pairs, static_cast<int>(ratios.size())) << "trial " << trial;
+        EXPECT_EQ(stats.unreachable_pairs, unreachable) << "trial " << trial;
+        EXPECT_EQ(stats.coincident_pairs, coincident) << "trial " << trial;
+        EXPECT_GT(stats.unreachable_pairs, 0) << "trial " << trial;  // the wall
+        EXPECT_NEAR(stats.mean_ratio, mean, 1e-9) << "trial " << trial;
+        EXPECT_NEAR(stats.sd_ratio, sd, 1e-9) << "trial " << trial;
+        EXPECT_NEAR(stats.min_ratio, *std::min_element(ratios.begin(), ratios.end()),
+                    1e-9);
+        EXPECT_NEAR(stats.max_ratio, *std::max_element(ratios.begin(), ratios.end()),
+                    1e-9);
+        for (const int threads : {2, 3, 8}) {
+            distance.clear_cache();
+            expect_identical(path_statistics(positions, distance, {.threads = threads}),
+                             stats);
+        }
+    }
+}
+
+TEST(PathStatistics, RejectsFewerThanOneThread) {
+    const DrivableDistance distance(OccupancyGrid::from_cells(
+        Eigen::Vector2d::Zero(), 0.1, 2, 2, std::vector<std::uint8_t>(4, 0)));
+    const std::vector<Eigen::Vector2d> positions = {{0.0, 0.0}, {0.1, 0.1}};
+    EXPECT_THROW(path_statistics(positions, distance, {.threads = 0}),
+                 std::invalid_argument);
+    EXPECT_THROW(path_statistics(positions, distance, {.threads = -2}),
+                 std::invalid_argument);
+    EXPECT_EQ(path_statistics(positions, distance, {.threads = 4}).pairs, 1);
+}
+
 TEST(PathStatistics, HallBCandidatePositions) {
     const Scene nominal = load_manifest(hall_b_manifest());
     CandidateOptions options;
@@ -97,6 +232,19 @@ TEST(PathStatistics, HallBCandidatePositions) {
 
     const DrivableDistance distance{OccupancyGrid(nominal)};
     const PathStatistics stats = path_statistics(candidates.positions, distance);
+    // Two threads, cold and warm cache: the same figures, bit for bit.
+    const DrivableDistance cold{OccupancyGrid(nominal)};
+    expect_identical(path_statistics(candidates.positions, cold, {.threads = 2}), stats);
+    EXPECT_EQ(cold.cached_fields(), 59u);
+    expect_identical(path_statistics(candidates.positions, cold, {.threads = 2}), stats);
+    expect_identical(path_statistics(candidates.positions, distance, {.threads = 3}),
+                     stats);
+    // Every Hall B field is stored at 2 bytes a cell: 59 of them fit exactly.
+    const DrivableDistance compact(
+        OccupancyGrid(nominal),
+        {.cache_bytes = 59 * std::size_t{269 * 181} * sizeof(std::uint16_t)});
+    expect_identical(path_statistics(candidates.positions, compact), stats);
+    EXPECT_EQ(compact.cached_fields(), 59u);
     EXPECT_EQ(stats.pairs, 1770);
     EXPECT_EQ(stats.unreachable_pairs, 0);
     EXPECT_EQ(stats.coincident_pairs, 0);

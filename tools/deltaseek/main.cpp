@@ -5,8 +5,8 @@
 #include <exception>
 #include <iostream>
 
-#include <CLI/CLI.hpp>
 #include <deltaseek/deltaseek.h>
+#include <CLI/CLI.hpp>
 
 #include "command_registry.h"
 

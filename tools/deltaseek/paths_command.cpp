@@ -11,33 +11,38 @@ namespace {
 struct PathsOptions {
     SceneOptions scene;
     double resolution = 0.06;
+    int threads = 0;  // 0: every core
 };
 
 void run(const PathsOptions& options) {
     const Inputs inputs = load_inputs(options.scene);
-    const CandidateSet candidates =
-        generate_candidates(inputs.scene.nominal, candidate_options(options.scene, inputs));
+    const CandidateSet candidates = generate_candidates(
+        inputs.scene.nominal, candidate_options(options.scene, inputs));
     OccupancyGridOptions grid;
     grid.resolution = options.resolution;
     grid.inflation = inputs.robot.circumscribed_radius;
     const OccupancyGrid occupancy(inputs.scene.nominal, grid);
     const DrivableDistance distance(occupancy);
-    const PathStatistics stats = path_statistics(candidates.positions, distance);
+    const PathStatistics stats = path_statistics(
+        candidates.positions, distance, {.threads = thread_count(options.threads)});
     if (options.scene.json) {
         emit(options.scene, paths_json(stats));
         return;
     }
-    std::printf("occupancy grid %d x %d cells of %.2f m, origin (%.3f, %.3f), %.3f m inflation\n",
-                occupancy.rows(), occupancy.cols(), occupancy.resolution(), occupancy.origin().x(),
-                occupancy.origin().y(), occupancy.inflation());
+    std::printf(
+        "occupancy grid %d x %d cells of %.2f m, origin (%.3f, %.3f), %.3f m inflation\n",
+        occupancy.rows(), occupancy.cols(), occupancy.resolution(),
+        occupancy.origin().x(), occupancy.origin().y(), occupancy.inflation());
     std::printf("%d pairs of %zu candidate positions (%d unreachable)\n", stats.pairs,
                 candidates.positions.size(), stats.unreachable_pairs);
-    std::printf("drivable / straight-line distance: mean %.4f, SD %.4f, min %.4f, max %.4f\n",
-                stats.mean_ratio, stats.sd_ratio, stats.min_ratio, stats.max_ratio);
+    std::printf(
+        "drivable / straight-line distance: mean %.4f, SD %.4f, min %.4f, max %.4f\n",
+        stats.mean_ratio, stats.sd_ratio, stats.min_ratio, stats.max_ratio);
     if (stats.max_pair_first >= 0) {
         const auto& a = candidates.positions[stats.max_pair_first];
         const auto& b = candidates.positions[stats.max_pair_second];
-        std::printf("worst pair (%.3f, %.3f) -> (%.3f, %.3f)\n", a.x(), a.y(), b.x(), b.y());
+        std::printf("worst pair (%.3f, %.3f) -> (%.3f, %.3f)\n", a.x(), a.y(), b.x(),
+                    b.y());
     }
 }
 
@@ -54,7 +59,9 @@ void setup(CLI::App& app) {
     command->add_option("--resolution", options->resolution, "Grid cell size, metres")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    command->add_option("--out", options->scene.out, "Write the output to FILE instead of stdout");
+    add_threads_option(*command, options->threads);
+    command->add_option("--out", options->scene.out,
+                        "Write the output to FILE instead of stdout");
     command->callback([options] { run(*options); });
 }
 

@@ -19,7 +19,8 @@ void run(const SceneOptions& options) {
         emit(options, poses_json(candidates, inputs.robot, chassis, wrist));
         return;
     }
-    std::printf("scene %s, robot %s\n", inputs.scene.name.c_str(), inputs.robot.name.c_str());
+    std::printf("scene %s, robot %s\n", inputs.scene.name.c_str(),
+                inputs.robot.name.c_str());
     std::printf("grid origin (%.3f, %.3f), spacing %.3f m, %d yaws\n",
                 candidates.grid_origin.x(), candidates.grid_origin.y(), options.spacing,
                 options.yaws);
@@ -29,7 +30,8 @@ void run(const SceneOptions& options) {
     std::printf("wrist       %zu camera poses (%zu postures)\n", wrist.size(),
                 inputs.robot.postures.size());
     if (candidates.start_position >= 0) {
-        std::printf("start       (%.3f, %.3f)\n", candidates.start().x(), candidates.start().y());
+        std::printf("start       (%.3f, %.3f)\n", candidates.start().x(),
+                    candidates.start().y());
     }
     std::printf("(--json lists every pose)\n");
 }
@@ -44,7 +46,8 @@ void setup(CLI::App& app) {
     add_scene_options(*command, *options);
     add_candidate_options(*command, *options);
     add_output_options(*command, *options);
-    command->add_option("--out", options->out, "Write the output to FILE instead of stdout");
+    command->add_option("--out", options->out,
+                        "Write the output to FILE instead of stdout");
     command->callback([options] { run(*options); });
 }
 

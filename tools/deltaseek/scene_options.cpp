@@ -1,21 +1,26 @@
 #include "scene_options.h"
 
+#include <algorithm>
 #include <iostream>
+#include <thread>
 
 namespace deltaseek::cli {
 
 void add_scene_options(CLI::App& command, SceneOptions& options) {
-    auto* manifest = command.add_option("--manifest", options.manifest,
-                                        "Scene manifest YAML (schema_version 1). Default: "
-                                        "the shipped Hall B scene")
+    auto* manifest = command
+                         .add_option("--manifest", options.manifest,
+                                     "Scene manifest YAML (schema_version 1). Default: "
+                                     "the shipped Hall B scene")
                          ->check(CLI::ExistingFile);
-    command.add_option("--scenario", options.scenario,
-                       "Change scenario YAML applied to --manifest (deviations[])")
+    command
+        .add_option("--scenario", options.scenario,
+                    "Change scenario YAML applied to --manifest (deviations[])")
         ->check(CLI::ExistingFile)
         ->needs(manifest);
-    command.add_option("--scene", options.scene_dir,
-                       "Scene folder holding scene.yaml (manifest, scenario, robot, study "
-                       "defaults)")
+    command
+        .add_option("--scene", options.scene_dir,
+                    "Scene folder holding scene.yaml (manifest, scenario, robot, study "
+                    "defaults)")
         ->excludes(manifest);
     command.add_option("--robot", options.robot,
                        "Robot description YAML. Default: the scene's robot, else "
@@ -26,13 +31,15 @@ void add_candidate_options(CLI::App& command, SceneOptions& options) {
     command.add_option("--spacing", options.spacing, "Candidate grid step, metres")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    command.add_option("--yaws", options.yaws, "Equally spaced base headings per position")
+    command
+        .add_option("--yaws", options.yaws, "Equally spaced base headings per position")
         ->capture_default_str()
         ->check(CLI::Range(1, 360));
-    command.add_option("--room", options.room,
-                       "Candidate-pose rectangle X0 Y0 X1 Y1, metres. Default: the scene's "
-                       "(Hall B: 2.9 -6.2 9.9 6.3); a --manifest without it uses every "
-                       "free grid position")
+    command
+        .add_option("--room", options.room,
+                    "Candidate-pose rectangle X0 Y0 X1 Y1, metres. Default: the scene's "
+                    "(Hall B: 2.9 -6.2 9.9 6.3); a --manifest without it uses every "
+                    "free grid position")
         ->expected(4);
 }
 
@@ -46,7 +53,7 @@ Inputs load_inputs(const SceneOptions& options) {
         inputs.scene = load_scene_files(options.manifest, options.scenario);
     } else {
         inputs.scene = load_scene_folder(options.scene_dir.empty() ? default_scene_dir()
-                                                                    : options.scene_dir);
+                                                                   : options.scene_dir);
     }
     std::string robot = options.robot;
     if (robot.empty()) robot = inputs.scene.robot_path;
@@ -70,6 +77,17 @@ CandidateOptions candidate_options(const SceneOptions& options, const Inputs& in
     }
     if (inputs.scene.defaults.start) candidates.start_hint = *inputs.scene.defaults.start;
     return candidates;
+}
+
+void add_threads_option(CLI::App& command, int& threads) {
+    command.add_option("--threads", threads, "Threads (default: every core)")
+        ->check(CLI::Range(1, 1024));
+}
+
+int thread_count(int requested) {
+    return requested > 0
+               ? requested
+               : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 void emit(const SceneOptions& options, const std::string& text) {

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 #include <deltaseek/deltaseek.h>
+#include <CLI/CLI.hpp>
 
 namespace deltaseek::cli {
 
@@ -24,6 +24,11 @@ struct SceneOptions {
 void add_scene_options(CLI::App& command, SceneOptions& options);
 void add_candidate_options(CLI::App& command, SceneOptions& options);
 void add_output_options(CLI::App& command, SceneOptions& options);
+
+// --threads T (1..1024) into `threads`; 0 stays the default, every core.
+void add_threads_option(CLI::App& command, int& threads);
+// The thread count to run with: `requested` when positive, else every core.
+int thread_count(int requested);
 
 struct Inputs {
     SceneBundle scene;

@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <thread>
 
 #include "command_registry.h"
 #include "scene_options.h"
@@ -33,17 +32,18 @@ void run(const StudyCommandOptions& options) {
     if (options.start.size() == 2) {
         study_options.candidates.start_hint = {options.start[0], options.start[1]};
     }
-    study_options.route.budget = options.budget > 0.0 ? options.budget : inputs.scene.defaults.budget;
+    study_options.route.budget =
+        options.budget > 0.0 ? options.budget : inputs.scene.defaults.budget;
     if (options.config != "all") {
-        study_options.configurations = {options.config == "chassis" ? Configuration::kChassis
-                                        : options.config == "wrist" ? Configuration::kWrist
-                                                                    : Configuration::kBoth};
+        study_options.configurations = {
+            options.config == "chassis" ? Configuration::kChassis
+            : options.config == "wrist" ? Configuration::kWrist
+                                        : Configuration::kBoth};
     }
-    study_options.visibility.backend =
-        options.backend == "scalar" ? kernels::Backend::kScalar : kernels::Backend::kEmbree;
-    study_options.visibility.threads =
-        options.threads > 0 ? options.threads
-                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    study_options.visibility.backend = options.backend == "scalar"
+                                           ? kernels::Backend::kScalar
+                                           : kernels::Backend::kEmbree;
+    study_options.visibility.threads = thread_count(options.threads);
     study_options.camera = camera_preset(inputs.robot, options.camera);
     if (!options.quiet) {
         study_options.progress = [begin](const std::string& line) {
@@ -74,8 +74,10 @@ void setup(CLI::App& app) {
     auto options = std::make_shared<StudyCommandOptions>();
     CLI::App* command = app.add_subcommand(
         "study",
-        "The main job: which changes each embodiment (chassis camera, wrist camera, both) "
-        "observes along a greedy budgeted route planned on the nominal model, which misses "
+        "The main job: which changes each embodiment (chassis camera, wrist camera, "
+        "both) "
+        "observes along a greedy budgeted route planned on the nominal model, which "
+        "misses "
         "are capability limits and which are routing outcomes, and the drivable distance "
         "to each first observation (reference-model sections 4-8).");
     add_scene_options(*command, options->scene);
@@ -84,20 +86,27 @@ void setup(CLI::App& app) {
     command->add_option("--out", options->out_dir,
                         "Write study.json, study.csv, study.md, index.html and the SVG "
                         "figures to folder DIR (created; replaced as a whole)");
-    command->add_option("--config", options->config, "Route configurations: all, chassis, wrist or both")
+    command
+        ->add_option("--config", options->config,
+                     "Route configurations: all, chassis, wrist or both")
         ->capture_default_str()
         ->check(CLI::IsMember({"all", "chassis", "wrist", "both"}));
-    command->add_option("--budget", options->budget, "Route budget, metres (default: the scene's, 25)")
+    command
+        ->add_option("--budget", options->budget,
+                     "Route budget, metres (default: the scene's, 25)")
         ->check(CLI::PositiveNumber);
-    command->add_option("--start", options->start,
-                        "Start near X Y (default: the scene's, 6.4 4.5): the nearest candidate position")
+    command
+        ->add_option("--start", options->start,
+                     "Start near X Y (default: the scene's, 6.4 4.5): the nearest "
+                     "candidate position")
         ->expected(2);
-    command->add_option("--threads", options->threads, "Threads (default: every core)")
-        ->check(CLI::Range(1, 1024));
+    add_threads_option(*command, options->threads);
     command->add_option("--backend", options->backend, "Ray tracer: embree or scalar")
         ->capture_default_str()
         ->check(CLI::IsMember({"embree", "scalar"}));
-    command->add_option("--camera", options->camera, "Camera preset: paper (default) or d455")
+    command
+        ->add_option("--camera", options->camera,
+                     "Camera preset: paper (default) or d455")
         ->capture_default_str();
     command->add_flag("--quiet", options->quiet, "No progress on stderr");
     command->callback([options] { run(*options); });

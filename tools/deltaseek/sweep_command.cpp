@@ -2,7 +2,6 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
-#include <thread>
 
 #include "command_registry.h"
 #include "scene_options.h"
@@ -28,44 +27,43 @@ void print_table(const std::vector<Capability>& sweeps, const Scenario& scenario
     std::printf("\n");
     for (std::size_t i = 0; i < scenario.changes.size(); ++i) {
         const Change& change = scenario.changes[i];
-        std::printf("%-26s %-10s %-11s", change.id.c_str(), change.observability_class.c_str(),
-                    to_string(change.type));
+        std::printf("%-26s %-10s %-11s", change.id.c_str(),
+                    change.observability_class.c_str(), to_string(change.type));
         for (const Capability& c : sweeps) {
             std::printf(" %15d %6.4f", c.admissible_counts[i], c.best[i]);
         }
         std::printf("\n");
     }
-    std::printf("counts are distinct poses with V >= %.2f; %lld occlusion rays in %.1f ms\n",
-                kAdmissibleVisibility, static_cast<long long>(rays), 1000.0 * seconds);
+    std::printf(
+        "counts are distinct poses with V >= %.2f; %lld occlusion rays in %.1f ms\n",
+        kAdmissibleVisibility, static_cast<long long>(rays), 1000.0 * seconds);
 }
 
 void run(const SweepOptions& options) {
     const Inputs inputs = load_inputs(options.scene);
-    const CandidateSet candidates =
-        generate_candidates(inputs.scene.nominal, candidate_options(options.scene, inputs));
+    const CandidateSet candidates = generate_candidates(
+        inputs.scene.nominal, candidate_options(options.scene, inputs));
     const CameraIntrinsics camera = camera_preset(inputs.robot, options.camera);
     VisibilityOptions visibility;
-    visibility.backend =
-        options.backend == "scalar" ? kernels::Backend::kScalar : kernels::Backend::kEmbree;
-    visibility.threads = options.threads > 0
-                             ? options.threads
-                             : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    visibility.backend = options.backend == "scalar" ? kernels::Backend::kScalar
+                                                     : kernels::Backend::kEmbree;
+    visibility.threads = thread_count(options.threads);
 
     const auto start = std::chrono::steady_clock::now();
     const VisibilityEngine actual(inputs.scene.actual, visibility);
     std::vector<Capability> sweeps;
     for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
         if (options.sensor != "both" && options.sensor != to_string(sensor)) continue;
-        sweeps.push_back(
-            sweep_capability(inputs.scene, inputs.robot, candidates, sensor, actual, camera));
+        sweeps.push_back(sweep_capability(inputs.scene, inputs.robot, candidates, sensor,
+                                          actual, camera));
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     if (!options.matrix.empty()) {
-        write_file_atomically(options.matrix, visibility_matrix_csv(sweeps, candidates,
-                                                                    inputs.robot,
-                                                                    inputs.scene.scenario));
+        write_file_atomically(options.matrix,
+                              visibility_matrix_csv(sweeps, candidates, inputs.robot,
+                                                    inputs.scene.scenario));
     }
     if (options.scene.json) {
         emit(options.scene, sweep_json(sweeps, inputs.scene.scenario, seconds));
@@ -89,17 +87,20 @@ void setup(CLI::App& app) {
     command->add_option("--sensor", options->sensor, "Embodiment: chassis, wrist or both")
         ->capture_default_str()
         ->check(CLI::IsMember({"chassis", "wrist", "both"}));
-    command->add_option("--backend", options->backend,
-                        "Ray tracer: embree (BVH, default) or scalar (exact brute force)")
+    command
+        ->add_option("--backend", options->backend,
+                     "Ray tracer: embree (BVH, default) or scalar (exact brute force)")
         ->capture_default_str()
         ->check(CLI::IsMember({"embree", "scalar"}));
-    command->add_option("--threads", options->threads, "Threads (default: every core)")
-        ->check(CLI::Range(1, 1024));
+    add_threads_option(*command, options->threads);
     command->add_option("--matrix", options->matrix,
                         "Also write the pose x change V matrix to FILE (CSV)");
-    command->add_option("--camera", options->camera, "Camera preset: paper (default) or d455")
+    command
+        ->add_option("--camera", options->camera,
+                     "Camera preset: paper (default) or d455")
         ->capture_default_str();
-    command->add_option("--out", options->scene.out, "Write the output to FILE instead of stdout");
+    command->add_option("--out", options->scene.out,
+                        "Write the output to FILE instead of stdout");
     command->callback([options] { run(*options); });
 }
 

@@ -14,7 +14,10 @@ namespace deltaseek {
 
 struct DrivableDistanceOptions {
     double snap_radius = 1.0;  // metres; reference-model §6
-    // Distance fields kept, in bytes (8 per grid cell each); the oldest go first.
+    // Distance fields kept, in bytes; the oldest go first. A field is stored as step
+    // counts, 2 bytes a grid cell when no path in it has more than 255 edge or 254
+    // diagonal steps (Hall B), else 4 (up to 65535), else 8; one that field() has
+    // been called for adds 8 a cell.
     std::size_t cache_bytes = std::size_t{256} << 20;
 };
 
@@ -75,8 +78,10 @@ class DrivableDistance {
         const GridLocation& from, std::span<const GridLocation> to) const;
 
     // Grid distance D from a free cell to every cell, row-major; +infinity for
-    // occupied and unreachable cells. Cached; throws std::invalid_argument when
-    // `source` is occupied or outside the grid.
+    // occupied and unreachable cells. Cached (the doubles are made from the compact
+    // field on the first call and kept with it); throws std::invalid_argument when
+    // `source` is occupied or outside the grid. distance() and distances_from() read
+    // the compact field and do not need this.
     std::shared_ptr<const std::vector<double>> field(const GridCell& source) const;
 
     std::size_t cached_fields() const;

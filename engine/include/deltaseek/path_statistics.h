@@ -24,10 +24,20 @@ struct PathStatistics {
     double inflation = 0.0;   // of the grid used, metres
 };
 
+struct PathStatisticsOptions {
+    // OpenMP threads over the source positions i (one distance field each). The
+    // figures do not depend on it. Must be at least 1.
+    int threads = 1;
+};
+
 // Pairs are taken i-major (i = 0, 1, ...; j = i + 1, ...), one distance field per
-// i, and summed in that order, so the figures are exact for a given input.
-// Thread-safe as DrivableDistance is (the fields land in its cache).
+// i, and summed in that order, so the figures are exact for a given input, at any
+// thread count: the fields are computed in parallel, each source into its own slot,
+// and the figures are then gathered serially in i-major order.
+// Thread-safe as DrivableDistance is (the fields land in its cache). Throws
+// std::invalid_argument when options.threads < 1.
 PathStatistics path_statistics(std::span<const Eigen::Vector2d> positions,
-                               const DrivableDistance& distance);
+                               const DrivableDistance& distance,
+                               const PathStatisticsOptions& options = {});
 
 }  // namespace deltaseek

@@ -1,16 +1,23 @@
 #include "deltaseek/drivable_distance.h"
 
+#include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <deque>
-#include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
-#include <queue>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <utility>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 namespace deltaseek {
 namespace {
@@ -18,76 +25,374 @@ namespace {
 constexpr double kSqrt2 = 1.41421356237309504880;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-using Field = std::vector<double>;
-
 std::string cell_text(const GridCell& cell) {
     return "(" + std::to_string(cell.row) + ", " + std::to_string(cell.col) + ")";
 }
 
-// Dijkstra over free cells, 8-connected (reference-model §6). Path lengths are kept
-// as integer counts of edge and diagonal steps and compared as edges + diagonals *
-// sqrt(2): the shortest (edges, diagonals) pair is unique, so the field value is a
-// function of the pair alone, whatever order the steps were summed in.
-Field dijkstra(const OccupancyGrid& grid, const GridCell& source) {
-    // A one-cell occupied border lets the inner loop skip bounds checks.
-    const int rows = grid.rows();
-    const int cols = grid.cols();
-    const int width = cols + 2;
-    const std::size_t padded = static_cast<std::size_t>(rows + 2) * width;
-    std::vector<std::uint8_t> open(padded, 0);  // free and not yet settled
-    for (int row = 0; row < rows; ++row) {
-        for (int col = 0; col < cols; ++col) {
-            if (grid.is_free({row, col})) open[(row + 1) * width + col + 1] = 1;
+// A path length as integer counts of edge and diagonal steps (reference-model §6).
+// Lengths compare as edges + diagonals * sqrt(2); the shortest pair is unique because
+// sqrt(2) is irrational, so a field value is a function of the pair alone, whatever
+// order the cells were settled in, and D(p, q) == D(q, p) exactly.
+struct Steps {
+    std::int32_t edges;
+    std::int32_t diagonals;
+};
+// Sentinels, in `edges`: a blocked cell (occupied, or the padding border) has the key
+// -1, so no step into it is ever shorter; a free cell not reached yet has ~1e9.
+constexpr std::int32_t kBlocked = -1;
+constexpr std::int32_t kUnreached = std::int32_t{1} << 30;
+
+// The expressions of the previous implementation, kept bit for bit: the key is
+// double(edges) + double(diagonals) * sqrt(2), the field value resolution * key.
+inline double steps_key(std::int32_t edges, std::int32_t diagonals) {
+    return static_cast<double>(edges) + static_cast<double>(diagonals) * kSqrt2;
+}
+inline double steps_metres(double resolution, std::int32_t edges,
+                           std::int32_t diagonals) {
+    const double key = steps_key(edges, diagonals);
+    return resolution * key;
+}
+
+// ---- Memory ---------------------------------------------------------------------------
+//
+// On the target machine (a paravirtualised guest) the first write to a fresh 4 kB
+// page costs ~12 us, as much as computing a few hundred cells of a field. A Hall B
+// field stored as doubles is 95 such pages, which cost more than the Dijkstra run.
+// So fields are stored compactly (2 bytes a cell), the scratch buffers are kept per
+// thread, and the large buffers come from blocks of whole 2 MiB pages with
+// transparent huge pages requested (madvise), where a fresh page costs ~30 times
+// less per byte. Without THP such blocks behave like any other allocation.
+
+constexpr std::size_t kHugePage = std::size_t{2} << 20;
+constexpr std::size_t kLargeBlock = std::size_t{256} << 10;  // THP from this size on
+
+std::size_t round_up(std::size_t n, std::size_t to) { return (n + to - 1) / to * to; }
+
+// A 64-byte-aligned block of memory, contents unspecified. From kLargeBlock on it is
+// whole 2 MiB pages (rounded up), mapped with transparent huge pages requested.
+class PageBlock {
+  public:
+    explicit PageBlock(std::size_t bytes) {
+        bytes = round_up(std::max<std::size_t>(bytes, 1), 64);
+#if defined(__linux__)
+        if (bytes >= kLargeBlock) {
+            size_ = round_up(bytes, kHugePage);
+            // Map one huge page more, then unmap the ends so the block is aligned.
+            const std::size_t mapped = size_ + kHugePage;
+            void* map = ::mmap(nullptr, mapped, PROT_READ | PROT_WRITE,
+                               MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+            if (map == MAP_FAILED) throw std::bad_alloc();
+            const auto base = reinterpret_cast<std::uintptr_t>(map);
+            const std::uintptr_t aligned = round_up(base, kHugePage);
+            if (aligned > base) ::munmap(map, aligned - base);
+            const std::uintptr_t end = base + mapped;
+            if (end > aligned + size_)
+                ::munmap(reinterpret_cast<void*>(aligned + size_), end - aligned - size_);
+            data_ = reinterpret_cast<std::byte*>(aligned);
+            mapped_ = true;
+#if defined(MADV_HUGEPAGE)
+            ::madvise(data_, size_, MADV_HUGEPAGE);  // a request; failure is harmless
+#endif
+            return;
+        }
+#endif
+        size_ = bytes;
+        data_ = static_cast<std::byte*>(::operator new (size_, std::align_val_t{64}));
+    }
+    ~PageBlock() {
+#if defined(__linux__)
+        if (mapped_) {
+            ::munmap(data_, size_);
+            return;
+        }
+#endif
+        ::operator delete (data_, std::align_val_t{64});
+    }
+    PageBlock(const PageBlock&) = delete;
+    PageBlock& operator=(const PageBlock&) = delete;
+
+    std::byte* data() const { return data_; }
+    std::size_t size() const { return size_; }
+
+  private:
+    std::size_t size_ = 0;
+    std::byte* data_ = nullptr;
+    bool mapped_ = false;
+};
+
+// Hands out 64-byte-aligned pieces of shared PageBlocks, bump-allocated: 2 MiB blocks
+// for fields of 32 kB or more (21 Hall B fields a block), smaller ones for small
+// grids. A block goes back to the system when the last field in it is dropped,
+// except the current one, which starts over once no field uses it (after
+// clear_cache, say), so its pages are written again rather than faulted in afresh.
+// Thread-safe.
+class FieldArena {
+  public:
+    struct Piece {
+        std::shared_ptr<const PageBlock> block;
+        std::byte* data = nullptr;
+    };
+
+    Piece allocate(std::size_t bytes) {
+        bytes = round_up(std::max<std::size_t>(bytes, 1), 64);
+        std::lock_guard lock(mutex_);
+        if (current_ && current_.use_count() == 1) {
+            // Only this arena holds the block. The fence pairs with the release in
+            // the last field's shared_ptr decrement: its reads of the block happen
+            // before our writes.
+            std::atomic_thread_fence(std::memory_order_acquire);
+            used_ = 0;
+        }
+        if (!current_ || used_ + bytes > current_->size()) {
+            const std::size_t block = bytes >= (std::size_t{32} << 10)
+                                          ? std::max(bytes, kHugePage)
+                                          : std::max(16 * bytes, std::size_t{4} << 10);
+            current_ = std::make_shared<const PageBlock>(block);
+            used_ = 0;
+        }
+        Piece piece{current_, current_->data() + used_};
+        used_ += bytes;
+        return piece;
+    }
+
+  private:
+    std::mutex mutex_;
+    std::shared_ptr<const PageBlock> current_;
+    std::size_t used_ = 0;
+};
+
+// ---- Fields ---------------------------------------------------------------------------
+
+// The grid with a one-cell blocked border, row-major with width cols + 2, as the
+// initial step counts of a field run. Built once per DrivableDistance, so a run
+// starts from a copy and its inner loop needs no bounds checks.
+struct PaddedGrid {
+    int rows = 0;
+    int cols = 0;
+    int width = 0;
+    std::size_t size = 0;  // (rows + 2) * width
+    std::unique_ptr<PageBlock> block;
+    const Steps* initial() const { return reinterpret_cast<const Steps*>(block->data()); }
+};
+
+PaddedGrid padded_grid(const OccupancyGrid& grid) {
+    PaddedGrid padded;
+    padded.rows = grid.rows();
+    padded.cols = grid.cols();
+    padded.width = padded.cols + 2;
+    padded.size = static_cast<std::size_t>(padded.rows + 2) * padded.width;
+    padded.block = std::make_unique<PageBlock>(padded.size * sizeof(Steps));
+    Steps* initial = reinterpret_cast<Steps*>(padded.block->data());
+    std::fill(initial, initial + padded.size, Steps{kBlocked, 0});
+    for (int row = 0; row < padded.rows; ++row) {
+        for (int col = 0; col < padded.cols; ++col) {
+            if (grid.is_free({row, col}))
+                initial[static_cast<std::size_t>(row + 1) * padded.width + col + 1] =
+                    Steps{kUnreached, 0};
         }
     }
-    std::vector<double> key(padded, kInfinity);
-    std::vector<std::int32_t> edges(padded, 0);
-    std::vector<std::int32_t> diagonals(padded, 0);
+    return padded;
+}
 
-    using Entry = std::pair<double, int>;  // key, padded index
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-    const int start = (source.row + 1) * width + source.col + 1;
-    key[start] = 0.0;
-    queue.push({0.0, start});
+// One distance field as stored in the cache: the step counts of every cell
+// (row-major, grid size), packed as small as the field allows: 2 bytes a cell on
+// Hall B, against 8 for a double.
+struct StoredField {
+    enum class Format : std::uint8_t {
+        kPairs8,   // uint16 (edges << 8) | diagonals; edges <= 255, diagonals <= 254
+        kPairs16,  // uint32 (edges << 16) | diagonals; edges <= 65535, diagonals <= 65534
+        kMetres,   // double, the value itself; +infinity: none
+    };
+    static constexpr std::uint16_t kNone8 = 0xFFFF;  // unreachable or blocked
+    static constexpr std::uint32_t kNone16 = 0xFFFFFFFF;
 
-    const int offsets[8] = {-width - 1, -width + 1, width - 1, width + 1,  // diagonals
-                            -width,     -1,         1,         width};
-    while (!queue.empty()) {
-        const int index = queue.top().second;
-        queue.pop();
-        if (!open[index]) continue;  // settled earlier through a shorter entry
-        open[index] = 0;
-        for (int n = 0; n < 8; ++n) {
-            const int j = index + offsets[n];
-            if (!open[j]) continue;
-            const std::int32_t e = edges[index] + (n < 4 ? 0 : 1);
-            const std::int32_t d = diagonals[index] + (n < 4 ? 1 : 0);
-            const double candidate =
-                static_cast<double>(e) + static_cast<double>(d) * kSqrt2;
-            if (candidate < key[j]) {
-                key[j] = candidate;
-                edges[j] = e;
-                diagonals[j] = d;
-                queue.push({candidate, j});
+    Format format = Format::kMetres;
+    double resolution = 0.0;
+    std::size_t cells = 0;
+    std::shared_ptr<const PageBlock> block;  // owns `codes`
+    const void* codes = nullptr;
+
+    std::size_t bytes() const {
+        const std::size_t each = format == Format::kPairs8    ? sizeof(std::uint16_t)
+                                 : format == Format::kPairs16 ? sizeof(std::uint32_t)
+                                                              : sizeof(double);
+        return cells * each;
+    }
+
+    // Grid distance D to a cell (row-major index), metres; +infinity if unreachable.
+    double at(std::size_t cell) const {
+        switch (format) {
+            case Format::kPairs8: {
+                const std::uint16_t v = static_cast<const std::uint16_t*>(codes)[cell];
+                if (v == kNone8) return kInfinity;
+                return steps_metres(resolution, v >> 8, v & 0xFF);
+            }
+            case Format::kPairs16: {
+                const std::uint32_t v = static_cast<const std::uint32_t*>(codes)[cell];
+                if (v == kNone16) return kInfinity;
+                return steps_metres(resolution, static_cast<std::int32_t>(v >> 16),
+                                    static_cast<std::int32_t>(v & 0xFFFF));
+            }
+            case Format::kMetres:
+                break;
+        }
+        return static_cast<const double*>(codes)[cell];
+    }
+};
+
+// Per-thread scratch for field runs, kept so that a run touches no fresh memory.
+struct Workspace {
+    std::unique_ptr<PageBlock> block;  // steps, then settled flags
+    Steps* steps = nullptr;
+    std::uint8_t* settled = nullptr;
+    std::array<std::vector<std::int32_t>, 4> buckets;  // circular, by floor(key)
+
+    void reserve(std::size_t size) {
+        const std::size_t bytes = size * (sizeof(Steps) + 1);
+        if (!block || block->size() < bytes) {
+            block.reset();
+            block = std::make_unique<PageBlock>(bytes);
+        }
+        steps = reinterpret_cast<Steps*>(block->data());
+        settled = reinterpret_cast<std::uint8_t*>(block->data() + size * sizeof(Steps));
+    }
+};
+
+Workspace& thread_workspace() {
+    static thread_local Workspace workspace;
+    return workspace;
+}
+
+template <typename Code, typename Encode>
+void encode_field(const Steps* steps, const PaddedGrid& padded, Code none, Encode encode,
+                  Code* out) {
+    for (int row = 0; row < padded.rows; ++row) {
+        const Steps* in = steps + static_cast<std::size_t>(row + 1) * padded.width + 1;
+        Code* o = out + static_cast<std::size_t>(row) * padded.cols;
+        for (int col = 0; col < padded.cols; ++col) {
+            const Steps s = in[col];
+            o[col] = s.edges >= 0 && s.edges < kUnreached ? encode(s) : none;
+        }
+    }
+}
+
+// Dijkstra over free cells, 8-connected (reference-model §6), on integer step counts.
+//
+// The queue is a bucket queue of width 1 (Dinitz): bucket b holds the cells with a
+// tentative key in [b, b + 1). Every step costs at least 1, so no cell of bucket b can
+// improve another cell of bucket b: when bucket b comes up, the keys in it are final
+// and it is settled in any order. A step from bucket b lands in bucket b + 1 (edge,
+// + 1) or b + 1 / b + 2 (diagonal, + 1.414), so four circular buckets suffice.
+// floor(key) is exact here: the fractional part of d * sqrt(2) is never within
+// rounding error of an integer for any d a grid can hold, so an edge step always
+// moves exactly one bucket on. The result equals the binary-heap Dijkstra's bit for
+// bit (both find the unique shortest step counts; a test compares them).
+StoredField dijkstra(const PaddedGrid& padded, double resolution, FieldArena& arena,
+                     const GridCell& source) {
+    const int width = padded.width;
+    Workspace& ws = thread_workspace();
+    ws.reserve(padded.size);
+    std::copy(padded.initial(), padded.initial() + padded.size, ws.steps);
+    std::fill(ws.settled, ws.settled + padded.size, std::uint8_t{0});
+    for (auto& bucket : ws.buckets) bucket.clear();
+    Steps* const steps = ws.steps;
+    std::uint8_t* const settled = ws.settled;
+
+    const std::int32_t start = (source.row + 1) * width + source.col + 1;
+    steps[start] = Steps{0, 0};
+    ws.buckets[0].push_back(start);
+    std::size_t pending = 1;  // entries in the buckets, stale ones included
+    std::int32_t max_edges = 0;
+    std::int32_t max_diagonals = 0;
+
+    const std::int32_t orthogonal[4] = {-width, -1, 1, width};
+    const std::int32_t diagonal[4] = {-width - 1, -width + 1, width - 1, width + 1};
+    for (std::size_t b = 0; pending > 0; ++b) {
+        std::vector<std::int32_t>& bucket = ws.buckets[b & 3];
+        // Steps never land in this bucket, so it does not grow while it is read.
+        for (const std::int32_t index : bucket) {
+            if (settled[index]) continue;  // a stale or repeated entry
+            settled[index] = 1;
+            const Steps s = steps[index];
+            max_edges = std::max(max_edges, s.edges);
+            max_diagonals = std::max(max_diagonals, s.diagonals);
+            const Steps by_edge{s.edges + 1, s.diagonals};
+            const Steps by_diagonal{s.edges, s.diagonals + 1};
+            const double edge_key = steps_key(by_edge.edges, by_edge.diagonals);
+            const double diagonal_key =
+                steps_key(by_diagonal.edges, by_diagonal.diagonals);
+            std::vector<std::int32_t>& edge_bucket =
+                ws.buckets[static_cast<std::size_t>(edge_key) & 3];
+            std::vector<std::int32_t>& diagonal_bucket =
+                ws.buckets[static_cast<std::size_t>(diagonal_key) & 3];
+            // Blocked cells hold key -1 and settled cells their final key, so the
+            // comparison alone rejects both.
+            for (const std::int32_t offset : orthogonal) {
+                const std::int32_t j = index + offset;
+                if (edge_key < steps_key(steps[j].edges, steps[j].diagonals)) {
+                    steps[j] = by_edge;
+                    edge_bucket.push_back(j);
+                    ++pending;
+                }
+            }
+            for (const std::int32_t offset : diagonal) {
+                const std::int32_t j = index + offset;
+                if (diagonal_key < steps_key(steps[j].edges, steps[j].diagonals)) {
+                    steps[j] = by_diagonal;
+                    diagonal_bucket.push_back(j);
+                    ++pending;
+                }
             }
         }
+        pending -= bucket.size();
+        bucket.clear();
     }
 
-    // Settled cells hold their key; free cells never reached and occupied cells
-    // stay infinite.
-    Field field(static_cast<std::size_t>(rows) * cols, kInfinity);
-    const double resolution = grid.resolution();
-    for (int row = 0; row < rows; ++row) {
-        for (int col = 0; col < cols; ++col) {
-            const double k = key[(row + 1) * width + col + 1];
-            if (k != kInfinity)
-                field[static_cast<std::size_t>(row) * cols + col] = resolution * k;
-        }
+    // Reached cells hold their final counts, unreached ones kUnreached and blocked
+    // ones kBlocked.
+    StoredField field;
+    field.resolution = resolution;
+    field.cells = static_cast<std::size_t>(padded.rows) * padded.cols;
+    if (max_edges <= 0xFF && max_diagonals < 0xFF) {
+        field.format = StoredField::Format::kPairs8;
+    } else if (max_edges <= 0xFFFF && max_diagonals < 0xFFFF) {
+        field.format = StoredField::Format::kPairs16;
+    }
+    FieldArena::Piece piece = arena.allocate(field.bytes());
+    field.block = std::move(piece.block);
+    field.codes = piece.data;
+    switch (field.format) {
+        case StoredField::Format::kPairs8:
+            encode_field(
+                steps, padded, StoredField::kNone8,
+                [](const Steps& s) {
+                    return static_cast<std::uint16_t>((s.edges << 8) | s.diagonals);
+                },
+                reinterpret_cast<std::uint16_t*>(piece.data));
+            break;
+        case StoredField::Format::kPairs16:
+            encode_field(
+                steps, padded, StoredField::kNone16,
+                [](const Steps& s) {
+                    return (static_cast<std::uint32_t>(s.edges) << 16) |
+                           static_cast<std::uint32_t>(s.diagonals);
+                },
+                reinterpret_cast<std::uint32_t*>(piece.data));
+            break;
+        case StoredField::Format::kMetres:
+            encode_field(
+                steps, padded, kInfinity,
+                [resolution](const Steps& s) {
+                    return steps_metres(resolution, s.edges, s.diagonals);
+                },
+                reinterpret_cast<double*>(piece.data));
+            break;
     }
     return field;
 }
 
-std::optional<double> distance_in_field(const OccupancyGrid& grid, const Field& field,
+std::optional<double> distance_in_field(const OccupancyGrid& grid,
+                                        const StoredField& field,
                                         const GridLocation& from,
                                         const GridLocation& to) {
     // reference-model §6: two points in the same cell cost their straight line.
@@ -96,7 +401,7 @@ std::optional<double> distance_in_field(const OccupancyGrid& grid, const Field& 
         throw std::invalid_argument("DrivableDistance: target cell " +
                                     cell_text(to.free_cell) + " is outside the grid");
     }
-    const double d = field[static_cast<std::size_t>(grid.index(to.free_cell))];
+    const double d = field.at(static_cast<std::size_t>(grid.index(to.free_cell)));
     if (d == kInfinity) return std::nullopt;
     return from.snap + d + to.snap;
 }
@@ -104,10 +409,82 @@ std::optional<double> distance_in_field(const OccupancyGrid& grid, const Field& 
 }  // namespace
 
 struct DrivableDistance::Cache {
-    std::mutex mutex;
-    std::unordered_map<int, std::shared_ptr<const Field>> fields;
+    struct Entry {
+        std::shared_ptr<const StoredField> field;
+        // field() as one double per cell, made on the first call and kept with the
+        // entry, so a reference to it lives as long as the entry.
+        std::shared_ptr<const std::vector<double>> doubles;
+        std::size_t bytes = 0;  // both, as counted against the budget
+    };
+
+    PaddedGrid padded;  // immutable after construction
+    FieldArena arena;
+    std::mutex mutex;  // guards the members below
+    std::unordered_map<int, Entry> fields;
     std::deque<int> order;  // insertion order, oldest first
     std::size_t bytes = 0;
+
+    // The field from a free cell, cached. Throws std::invalid_argument when `source`
+    // is occupied or outside the grid.
+    std::shared_ptr<const StoredField> get(const OccupancyGrid& grid, std::size_t budget,
+                                           const GridCell& source) {
+        if (grid.is_occupied(source)) {
+            throw std::invalid_argument("DrivableDistance::field: source cell " +
+                                        cell_text(source) +
+                                        " is occupied or outside the grid");
+        }
+        const int key = grid.index(source);
+        {
+            std::lock_guard lock(mutex);
+            const auto it = fields.find(key);
+            if (it != fields.end()) return it->second.field;
+        }
+        // Computed outside the lock; a concurrent caller may compute the same field,
+        // and both get identical values.
+        auto computed = std::make_shared<const StoredField>(
+            dijkstra(padded, grid.resolution(), arena, source));
+        const std::size_t size = computed->bytes();
+        std::lock_guard lock(mutex);
+        const auto it = fields.find(key);
+        if (it != fields.end()) return it->second.field;
+        if (size > budget) return computed;
+        while (!order.empty() && bytes + size > budget) {
+            const auto oldest = fields.find(order.front());
+            bytes -= oldest->second.bytes;
+            fields.erase(oldest);
+            order.pop_front();
+        }
+        fields.emplace(key, Entry{computed, nullptr, size});
+        order.push_back(key);
+        bytes += size;
+        return computed;
+    }
+
+    // The same field as one double per cell, kept with the cache entry.
+    std::shared_ptr<const std::vector<double>> doubles(const OccupancyGrid& grid,
+                                                       std::size_t budget,
+                                                       const GridCell& source) {
+        const std::shared_ptr<const StoredField> stored = get(grid, budget, source);
+        const int key = grid.index(source);
+        {
+            std::lock_guard lock(mutex);
+            const auto it = fields.find(key);
+            if (it != fields.end() && it->second.field == stored && it->second.doubles)
+                return it->second.doubles;
+        }
+        auto out = std::make_shared<std::vector<double>>(stored->cells);
+        for (std::size_t i = 0; i < out->size(); ++i) (*out)[i] = stored->at(i);
+        std::lock_guard lock(mutex);
+        const auto it = fields.find(key);
+        if (it == fields.end() || it->second.field != stored) return out;  // not kept
+        if (!it->second.doubles) {
+            const std::size_t size = out->size() * sizeof(double);
+            it->second.doubles = std::move(out);
+            it->second.bytes += size;
+            bytes += size;
+        }
+        return it->second.doubles;
+    }
 };
 
 DrivableDistance::DrivableDistance(OccupancyGrid grid, DrivableDistanceOptions options)
@@ -115,6 +492,7 @@ DrivableDistance::DrivableDistance(OccupancyGrid grid, DrivableDistanceOptions o
     if (!(options_.snap_radius >= 0.0)) {
         throw std::invalid_argument("DrivableDistance: snap_radius must be non-negative");
     }
+    cache_->padded = padded_grid(grid_);
 }
 
 DrivableDistance::~DrivableDistance() = default;
@@ -157,34 +535,7 @@ std::optional<GridLocation> DrivableDistance::locate(const Eigen::Vector2d& xy) 
 
 std::shared_ptr<const std::vector<double>> DrivableDistance::field(
     const GridCell& source) const {
-    if (grid_.is_occupied(source)) {
-        throw std::invalid_argument("DrivableDistance::field: source cell " +
-                                    cell_text(source) +
-                                    " is occupied or outside the grid");
-    }
-    const int key = grid_.index(source);
-    {
-        std::lock_guard lock(cache_->mutex);
-        const auto it = cache_->fields.find(key);
-        if (it != cache_->fields.end()) return it->second;
-    }
-    // Computed outside the lock; a concurrent caller may compute the same field, and
-    // both get identical values.
-    auto computed = std::make_shared<const Field>(dijkstra(grid_, source));
-    const std::size_t bytes = computed->size() * sizeof(double);
-    std::lock_guard lock(cache_->mutex);
-    const auto it = cache_->fields.find(key);
-    if (it != cache_->fields.end()) return it->second;
-    if (bytes > options_.cache_bytes) return computed;
-    while (!cache_->order.empty() && cache_->bytes + bytes > options_.cache_bytes) {
-        cache_->fields.erase(cache_->order.front());
-        cache_->order.pop_front();
-        cache_->bytes -= bytes;  // every field of one grid has the same size
-    }
-    cache_->fields.emplace(key, computed);
-    cache_->order.push_back(key);
-    cache_->bytes += bytes;
-    return computed;
+    return cache_->doubles(grid_, options_.cache_bytes, source);
 }
 
 std::optional<double> DrivableDistance::distance(const Eigen::Vector2d& from,
@@ -199,7 +550,8 @@ std::optional<double> DrivableDistance::distance(const Eigen::Vector2d& from,
 std::optional<double> DrivableDistance::distance(const GridLocation& from,
                                                  const GridLocation& to) const {
     if (from.cell == to.cell) return (from.xy - to.xy).norm();
-    return distance_in_field(grid_, *field(from.free_cell), from, to);
+    return distance_in_field(
+        grid_, *cache_->get(grid_, options_.cache_bytes, from.free_cell), from, to);
 }
 
 std::vector<std::optional<double>> DrivableDistance::distances_from(
@@ -207,7 +559,8 @@ std::vector<std::optional<double>> DrivableDistance::distances_from(
     std::vector<std::optional<double>> out(to.size());
     const std::optional<GridLocation> a = locate(from);
     if (!a) return out;
-    const std::shared_ptr<const Field> f = field(a->free_cell);
+    const std::shared_ptr<const StoredField> f =
+        cache_->get(grid_, options_.cache_bytes, a->free_cell);
     for (std::size_t i = 0; i < to.size(); ++i) {
         const std::optional<GridLocation> b = locate(to[i]);
         if (b) out[i] = distance_in_field(grid_, *f, *a, *b);
@@ -218,7 +571,8 @@ std::vector<std::optional<double>> DrivableDistance::distances_from(
 std::vector<std::optional<double>> DrivableDistance::distances_from(
     const GridLocation& from, std::span<const GridLocation> to) const {
     std::vector<std::optional<double>> out(to.size());
-    const std::shared_ptr<const Field> f = field(from.free_cell);
+    const std::shared_ptr<const StoredField> f =
+        cache_->get(grid_, options_.cache_bytes, from.free_cell);
     for (std::size_t i = 0; i < to.size(); ++i) {
         out[i] = distance_in_field(grid_, *f, from, to[i]);
     }

@@ -34,7 +34,8 @@ PlannerVisibility planner_visibility(const SceneBundle& bundle, const Robot& rob
                                      const StudyOptions& options) {
     const VisibilityEngine nominal(bundle.nominal, options.visibility);
     std::vector<kernels::TargetSamples> targets;
-    for (int e = 0; e < nominal.element_count(); ++e) targets.push_back(nominal.element_samples(e));
+    for (int e = 0; e < nominal.element_count(); ++e)
+        targets.push_back(nominal.element_samples(e));
     const kernels::CameraModel camera = camera_model(options.camera);
 
     std::vector<Eigen::Isometry3d> chassis_cameras;
@@ -45,8 +46,10 @@ PlannerVisibility planner_visibility(const SceneBundle& bundle, const Robot& rob
     for (const SensorPose& pose : wrist_poses(candidates, robot)) {
         wrist_cameras.push_back(pose.world_from_camera);
     }
-    const kernels::CountMatrix chassis = nominal.visible_samples(targets, chassis_cameras, camera);
-    const kernels::CountMatrix wrist = nominal.visible_samples(targets, wrist_cameras, camera);
+    const kernels::CountMatrix chassis =
+        nominal.visible_samples(targets, chassis_cameras, camera);
+    const kernels::CountMatrix wrist =
+        nominal.visible_samples(targets, wrist_cameras, camera);
 
     PlannerVisibility v;
     const int elements = static_cast<int>(targets.size());
@@ -91,7 +94,8 @@ ConfigurationResult score_route(Configuration configuration, RouteResult route,
                 if (sensor == Sensor::kChassis) {
                     v = study.chassis_capability.visibility(c, viewpoint.base_pose);
                 } else if (wrist_column[station.viewpoint] >= 0) {
-                    v = study.wrist_capability.visibility(c, wrist_column[station.viewpoint]);
+                    v = study.wrist_capability.visibility(
+                        c, wrist_column[station.viewpoint]);
                 }
                 outcome.best_visibility = std::max(outcome.best_visibility, v);
                 if (!outcome.detected && is_admissible(v)) {
@@ -122,9 +126,12 @@ ConfigurationResult score_route(Configuration configuration, RouteResult route,
 
 const char* to_string(Configuration configuration) {
     switch (configuration) {
-        case Configuration::kChassis: return "chassis";
-        case Configuration::kWrist: return "wrist";
-        case Configuration::kBoth: return "both";
+        case Configuration::kChassis:
+            return "chassis";
+        case Configuration::kWrist:
+            return "wrist";
+        case Configuration::kBoth:
+            return "both";
     }
     return "unknown";
 }
@@ -152,40 +159,46 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
         for (int k = 0; k < static_cast<int>(robot.postures.size()); ++k) {
             study.viewpoints.push_back({b, k});
             const bool present = next_wrist < static_cast<int>(wrist.size()) &&
-                                 wrist[next_wrist].base_pose == b && wrist[next_wrist].posture == k;
+                                 wrist[next_wrist].base_pose == b &&
+                                 wrist[next_wrist].posture == k;
             wrist_column.push_back(present ? next_wrist++ : -1);
         }
     }
 
-    say(options, "capability sweep: " + std::to_string(study.candidates.base_poses.size()) +
-                     " chassis and " + std::to_string(wrist.size()) + " wrist poses");
+    say(options,
+        "capability sweep: " + std::to_string(study.candidates.base_poses.size()) +
+            " chassis and " + std::to_string(wrist.size()) + " wrist poses");
     const VisibilityEngine actual(bundle.actual, options.visibility);
-    study.chassis_capability = sweep_capability(bundle, robot, study.candidates, Sensor::kChassis,
-                                                actual, options.camera);
-    study.wrist_capability = sweep_capability(bundle, robot, study.candidates, Sensor::kWrist,
-                                              actual, options.camera);
+    study.chassis_capability = sweep_capability(bundle, robot, study.candidates,
+                                                Sensor::kChassis, actual, options.camera);
+    study.wrist_capability = sweep_capability(bundle, robot, study.candidates,
+                                              Sensor::kWrist, actual, options.camera);
 
     say(options, "occupancy grid and drivable distances");
     OccupancyGridOptions grid_options;
     grid_options.inflation = options.candidates.inflation;
     const DrivableDistance distance(OccupancyGrid(bundle.nominal, grid_options));
-    study.paths = path_statistics(study.candidates.positions, distance);
-    study.envelope = vertical_envelope(robot, options.camera, &bundle.nominal, &bundle.scenario);
+    study.paths = path_statistics(study.candidates.positions, distance,
+                                  {.threads = options.visibility.threads});
+    study.envelope =
+        vertical_envelope(robot, options.camera, &bundle.nominal, &bundle.scenario);
 
     say(options, "planner visibility over the nominal model: " +
                      std::to_string(study.viewpoints.size()) + " viewpoints");
-    const PlannerVisibility planner = planner_visibility(bundle, robot, study.candidates,
-                                                         study.viewpoints, wrist_column, options);
+    const PlannerVisibility planner = planner_visibility(
+        bundle, robot, study.candidates, study.viewpoints, wrist_column, options);
     std::vector<Eigen::Vector2d> viewpoint_xy;
     for (const Viewpoint& v : study.viewpoints) {
         viewpoint_xy.push_back(study.candidates.base_poses[v.base_pose].xy);
     }
     for (const Configuration configuration : options.configurations) {
-        const Eigen::MatrixXd v = configuration == Configuration::kChassis ? planner.chassis
-                                  : configuration == Configuration::kWrist
-                                      ? planner.wrist
-                                      : Eigen::MatrixXd(planner.chassis.cwiseMax(planner.wrist));
-        RouteResult route = plan_greedy_route(v, viewpoint_xy, study.start, distance, options.route);
+        const Eigen::MatrixXd v =
+            configuration == Configuration::kChassis ? planner.chassis
+            : configuration == Configuration::kWrist
+                ? planner.wrist
+                : Eigen::MatrixXd(planner.chassis.cwiseMax(planner.wrist));
+        RouteResult route =
+            plan_greedy_route(v, viewpoint_xy, study.start, distance, options.route);
         say(options, std::string("route ") + to_string(configuration) + ": " +
                          std::to_string(route.stations.size()) + " stations, " +
                          std::to_string(route.budget_used) + " m");
