@@ -236,7 +236,7 @@ void cull_all(int threads, std::vector<cpu::Survivors>* scratch,
     {
         cpu::Survivors& s = (*scratch)[omp_get_thread_num()];
         cpu::CullCounters counters;
-#pragma omp for schedule(dynamic, 16)
+#pragma omp for schedule(dynamic, 16) nowait
         for (std::int64_t p = 0; p < cameras; ++p) {
             cpu::cull_camera(prepared, cpu::make_frustum(w.cameras[p], CameraModel{}), &s,
                              &counters);

@@ -260,7 +260,7 @@ KernelStatus EmbreeScene::create(const OccluderScene& scene, int threads,
         auto impl = std::make_unique<Impl>();
         impl->solid_boxes = SolidBoxes(scene.boxes);
         // Masks skip excluded geometry inside traversal; the filter costs a callback per
-        // candidate hit (about a quarter of the packet time on Hall B).
+        // candidate hit (packets about 13 % slower on Hall B).
         impl->exclude_by_mask =
             exclusion == Exclusion::kAuto && scene.boxes.size() + scene.meshes.size() <=
                                                  static_cast<std::size_t>(kMaskBits);

@@ -181,7 +181,7 @@ KernelStatus OcclusionKernel::count_visible(
 #pragma omp parallel num_threads(threads)
     {
         ThreadScratch& s = scratch[omp_get_thread_num()];
-#pragma omp for schedule(dynamic, 16)
+#pragma omp for schedule(dynamic, 16) nowait
         for (std::int64_t p = 0; p < camera_count; ++p) {
             const Eigen::Isometry3d& pose = world_from_camera[p];
             cpu::cull_camera(prepared, cpu::make_frustum(pose, camera), &s.survivors,

@@ -36,9 +36,9 @@ class OcclusionKernel {
   public:
     // Builds and commits the BVH once (Embree) or keeps the boxes and triangles (scalar).
     // Geometry ids: boxes first (0 .. boxes-1), then meshes. Returns kInvalidArgument for
-    // non-finite or negative box extents, a triangle index out of range, threads < 1 or a
-    // negative clearance; kDeviceError / kOutOfMemory when Embree fails. *out is set only
-    // on kOk.
+    // a non-finite value, a negative half extent, a box rotation not orthonormal (1e-7),
+    // a triangle index out of range, threads < 1 or a negative clearance; kDeviceError /
+    // kOutOfMemory when Embree fails. *out is set only on kOk.
     [[nodiscard]] static KernelStatus create(
         const OccluderScene& scene, const KernelOptions& options,
         std::unique_ptr<OcclusionKernel>* out) noexcept;
@@ -53,11 +53,14 @@ class OcclusionKernel {
     //   2. frustum: (f, y, z) = R^T (s - c), near <= f <= far, |y| <= f tan_half_hfov,
     //      |z| <= f tan_half_vfov (far is an axial cutoff, not a range),
     //   3. occlusion: the segment c -> s, trimmed by end_clearance at both ends, meets no
-    //      occluder geometry other than targets[t].excluded_geometry.
+    //      occluder geometry (a box's volume, a mesh's triangles) other than
+    //      targets[t].excluded_geometry.
     // const and thread-safe; results are identical at any thread count. Returns
     // kInvalidArgument (out untouched) when points and normals differ in size, a point,
-    // normal, pose or camera value is not finite, or excluded_geometry is not -1 or a
-    // geometry id. *stats, when given, is overwritten with this call's figures.
+    // normal, pose or camera value is not finite, a pose rotation is not orthonormal
+    // (1e-7), the camera has tan <= 0, near < 0 or far < near, or excluded_geometry is
+    // not -1 or a geometry id. *stats, when given, is overwritten with this call's
+    // figures.
     [[nodiscard]] KernelStatus count_visible(
         std::span<const TargetSamples> targets,
         std::span<const Eigen::Isometry3d> world_from_camera, const CameraModel& camera,

@@ -44,8 +44,8 @@ struct TargetSamples {
 struct CameraModel {
     double tan_half_hfov = 0.7214844409909045;  // tan(1.25 / 2)
     double tan_half_vfov = 0.5411133307431784;  // tan_half_hfov / (4/3)
-    double near = 0.3;                 // along +x
-    double far = 5.0;                  // along +x: an axial cutoff, not a range
+    double near = 0.3;                          // along +x
+    double far = 5.0;                           // along +x: an axial cutoff, not a range
     double min_cos_incidence = 0.2588190451025208;  // cos(75 deg)
 };
 
