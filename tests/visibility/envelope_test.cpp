@@ -13,7 +13,8 @@ namespace {
 TEST(Envelope, ClosedFormByHand) {
     // Level camera: h + far * t. Pitched down 0.17 rad: h + far (cos p t - sin p).
     EXPECT_DOUBLE_EQ(closed_form_reach(1.0, 0.0, 0.5, 4.0), 3.0);
-    EXPECT_NEAR(closed_form_reach(0.417526, 0.17, std::tan(0.625) * 0.75, 5.0), 2.2382, 1e-4);
+    EXPECT_NEAR(closed_form_reach(0.417526, 0.17, std::tan(0.625) * 0.75, 5.0), 2.2382,
+                1e-4);
 }
 
 TEST(Envelope, HallBReferenceValues) {
@@ -41,7 +42,8 @@ TEST(Envelope, NumericCheckIsIndependentOfTheClosedForm) {
     robot.base_from_chassis_camera.linear() =
         robot.base_from_chassis_camera.linear() *
         Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    const EnvelopeReport report = vertical_envelope(robot, robot.camera, nullptr, nullptr);
+    const EnvelopeReport report =
+        vertical_envelope(robot, robot.camera, nullptr, nullptr);
     EXPECT_GT(std::abs(report.chassis.reach - report.chassis.numeric_reach), 1e-3);
 }
 

@@ -62,7 +62,7 @@ struct VisibilityOptions {
 // geometry_id(). Every query is const and thread-safe. Throws InputError for a mesh
 // file that cannot be read or has no area.
 class VisibilityEngine {
-public:
+  public:
     VisibilityEngine(const Scene& scene, VisibilityOptions options = {});
     ~VisibilityEngine();
     VisibilityEngine(VisibilityEngine&&) noexcept;
@@ -91,7 +91,7 @@ public:
     int element_count() const;
     int mesh_count() const;  // elements entered as triangles
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -19,11 +19,16 @@ Eigen::Matrix4d about(const Eigen::Vector3d& centre, const Eigen::Matrix3d& line
 
 const char* to_string(ChangeType type) {
     switch (type) {
-        case ChangeType::kUnexpected: return "unexpected";
-        case ChangeType::kMissing: return "missing";
-        case ChangeType::kDisplaced: return "displaced";
-        case ChangeType::kRotated: return "rotated";
-        case ChangeType::kResized: return "resized";
+        case ChangeType::kUnexpected:
+            return "unexpected";
+        case ChangeType::kMissing:
+            return "missing";
+        case ChangeType::kDisplaced:
+            return "displaced";
+        case ChangeType::kRotated:
+            return "rotated";
+        case ChangeType::kResized:
+            return "resized";
     }
     return "unknown";
 }
@@ -46,7 +51,8 @@ Scene apply_scenario(const Scene& nominal, const Scenario& scenario) {
                 element->pose.xyz += change.translation;
                 Eigen::Matrix4d shift = Eigen::Matrix4d::Identity();
                 shift.topRightCorner<3, 1>() = change.translation;
-                element->geometry.world_from_file = shift * element->geometry.world_from_file;
+                element->geometry.world_from_file =
+                    shift * element->geometry.world_from_file;
                 break;
             }
             case ChangeType::kRotated: {
@@ -59,14 +65,16 @@ Scene apply_scenario(const Scene& nominal, const Scenario& scenario) {
                 break;
             }
             case ChangeType::kResized: {
-                element->geometry.size = element->geometry.size.cwiseProduct(change.scale_factors);
+                element->geometry.size =
+                    element->geometry.size.cwiseProduct(change.scale_factors);
                 element->geometry.radius *= change.scale_factors.x();
                 element->geometry.length *= change.scale_factors.z();
                 // Along the element's own axes, about its centre.
                 const Eigen::Matrix3d r = rotation_from_rpy(element->pose.rpy);
+                const Eigen::Matrix3d scale =
+                    r * change.scale_factors.asDiagonal() * r.transpose();
                 element->geometry.world_from_file =
-                    about(element->pose.xyz, r * change.scale_factors.asDiagonal() * r.transpose()) *
-                    element->geometry.world_from_file;
+                    about(element->pose.xyz, scale) * element->geometry.world_from_file;
                 break;
             }
             case ChangeType::kUnexpected:

@@ -69,8 +69,9 @@ kernels::TargetSamples element_target_samples(const Element& element, int own_ge
     }
     const MeshSamples mesh = sample_mesh_surface(world_mesh(element, *file));
     if (mesh.points.cols() == 0) {  // V would be 0 / 0
-        throw InputError(element.geometry.mesh_file,
-                         "element '" + element.id + "': the mesh has no triangle of any area");
+        throw InputError(
+            element.geometry.mesh_file,
+            "element '" + element.id + "': the mesh has no triangle of any area");
     }
     kernels::TargetSamples samples;
     samples.points.reserve(mesh.points.cols());

@@ -9,13 +9,14 @@
 namespace deltaseek {
 
 struct VisibilityEngine::Impl {
-    std::vector<Element> elements;         // the scene's, in scene order
-    std::vector<int> geometry_ids;         // element i -> kernel geometry id
+    std::vector<Element> elements;           // the scene's, in scene order
+    std::vector<int> geometry_ids;           // element i -> kernel geometry id
     std::vector<const TriangleMesh*> files;  // element i -> its mesh file, or nullptr
     int mesh_count = 0;
     std::unique_ptr<kernels::OcclusionKernel> kernel;
 
-    // Each mesh file read once, by path. Nodes are never erased, so references stay valid.
+    // Each mesh file read once, by path. Nodes are never erased, so references stay
+    // valid.
     mutable std::mutex files_mutex;
     mutable std::map<std::string, std::unique_ptr<const TriangleMesh>> files_by_path;
 
@@ -23,7 +24,8 @@ struct VisibilityEngine::Impl {
         const std::lock_guard<std::mutex> lock(files_mutex);
         auto it = files_by_path.find(path);
         if (it == files_by_path.end()) {
-            it = files_by_path.emplace(path, std::make_unique<const TriangleMesh>(read_ply(path)))
+            it = files_by_path
+                     .emplace(path, std::make_unique<const TriangleMesh>(read_ply(path)))
                      .first;
         }
         return *it->second;
@@ -33,16 +35,19 @@ struct VisibilityEngine::Impl {
 namespace {
 
 [[noreturn]] void fail(const char* call, kernels::KernelStatus status) {
-    throw std::runtime_error(std::string(call) + " failed: " + kernels::to_string(status));
+    throw std::runtime_error(std::string(call) +
+                             " failed: " + kernels::to_string(status));
 }
 
 kernels::TriangleMesh kernel_mesh(const TriangleMesh& mesh) {
     kernels::TriangleMesh out;
     out.vertices.reserve(mesh.vertices.size());
-    for (const Eigen::Vector3d& v : mesh.vertices) out.vertices.push_back(v.cast<float>());
+    for (const Eigen::Vector3d& v : mesh.vertices)
+        out.vertices.push_back(v.cast<float>());
     out.triangles.reserve(mesh.triangles.size());
     for (const Eigen::Vector3i& t : mesh.triangles) {
-        out.triangles.push_back({static_cast<std::uint32_t>(t[0]), static_cast<std::uint32_t>(t[1]),
+        out.triangles.push_back({static_cast<std::uint32_t>(t[0]),
+                                 static_cast<std::uint32_t>(t[1]),
                                  static_cast<std::uint32_t>(t[2])});
     }
     return out;
@@ -69,8 +74,9 @@ VisibilityEngine::VisibilityEngine(const Scene& scene, VisibilityOptions options
         if (element.geometry.type != GeometryType::kMesh) continue;
         const TriangleMesh& file = impl_->file(element.geometry.mesh_file);
         if (!(file.area() > 0.0)) {
-            throw InputError(element.geometry.mesh_file,
-                             "element '" + element.id + "': the mesh has no triangle of any area");
+            throw InputError(
+                element.geometry.mesh_file,
+                "element '" + element.id + "': the mesh has no triangle of any area");
         }
         impl_->files[i] = &file;
         impl_->geometry_ids[i] =
@@ -81,7 +87,8 @@ VisibilityEngine::VisibilityEngine(const Scene& scene, VisibilityOptions options
     kernels::KernelOptions kernel_options;
     kernel_options.backend = options.backend;
     kernel_options.threads = options.threads;
-    if (const auto status = kernels::OcclusionKernel::create(occluders, kernel_options, &impl_->kernel);
+    if (const auto status =
+            kernels::OcclusionKernel::create(occluders, kernel_options, &impl_->kernel);
         status != kernels::KernelStatus::kOk) {
         fail("OcclusionKernel::create", status);
     }
@@ -92,10 +99,12 @@ VisibilityEngine::VisibilityEngine(VisibilityEngine&&) noexcept = default;
 VisibilityEngine& VisibilityEngine::operator=(VisibilityEngine&&) noexcept = default;
 
 kernels::CountMatrix VisibilityEngine::visible_samples(
-    std::span<const kernels::TargetSamples> targets, std::span<const Eigen::Isometry3d> cameras,
-    const kernels::CameraModel& camera, kernels::KernelStats* stats) const {
+    std::span<const kernels::TargetSamples> targets,
+    std::span<const Eigen::Isometry3d> cameras, const kernels::CameraModel& camera,
+    kernels::KernelStats* stats) const {
     kernels::CountMatrix counts;
-    if (const auto status = impl_->kernel->count_visible(targets, cameras, camera, &counts, stats);
+    if (const auto status =
+            impl_->kernel->count_visible(targets, cameras, camera, &counts, stats);
         status != kernels::KernelStatus::kOk) {
         fail("OcclusionKernel::count_visible", status);
     }
@@ -103,7 +112,8 @@ kernels::CountMatrix VisibilityEngine::visible_samples(
 }
 
 kernels::TargetSamples VisibilityEngine::element_samples(int element) const {
-    return element_target_samples(impl_->elements.at(element), impl_->geometry_ids.at(element),
+    return element_target_samples(impl_->elements.at(element),
+                                  impl_->geometry_ids.at(element),
                                   impl_->files.at(element));
 }
 
@@ -111,9 +121,13 @@ const TriangleMesh& VisibilityEngine::mesh_file(const std::string& path) const {
     return impl_->file(path);
 }
 
-int VisibilityEngine::geometry_id(int element) const { return impl_->geometry_ids.at(element); }
+int VisibilityEngine::geometry_id(int element) const {
+    return impl_->geometry_ids.at(element);
+}
 
-int VisibilityEngine::element_count() const { return static_cast<int>(impl_->elements.size()); }
+int VisibilityEngine::element_count() const {
+    return static_cast<int>(impl_->elements.size());
+}
 
 int VisibilityEngine::mesh_count() const { return impl_->mesh_count; }
 
