@@ -38,8 +38,7 @@ int count_both_observed(const StudyResult& result) {
 }  // namespace
 
 Figure distance_figure(const StudyResult& result, const SceneBundle& bundle,
-                       const Robot& robot) {
-    (void)robot;
+                       const Robot& /*robot*/) {
     const std::string title = "Drivable distance to first observation";
     const std::vector<Change>& changes = bundle.scenario.changes;
     const std::size_t bars = std::max<std::size_t>(result.configurations.size(), 1);

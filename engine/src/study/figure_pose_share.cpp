@@ -40,8 +40,7 @@ std::vector<Row> layout_rows(const Scenario& scenario) {
 }  // namespace
 
 Figure pose_share_figure(const StudyResult& result, const SceneBundle& bundle,
-                         const Robot& robot) {
-    (void)robot;
+                         const Robot& /*robot*/) {
     const std::string title = "Share of sensor poses that observe each change";
     struct Series {
         std::string name;

@@ -84,8 +84,7 @@ std::string short_id(const std::string& id) {
 }  // namespace
 
 Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
-                       const Robot& robot) {
-    (void)robot;
+                       const Robot& /*robot*/) {
     const std::string title = "Room map: changes, candidate poses and routes";
     std::vector<ChangeShapes> shapes;
     for (const Change& change : bundle.scenario.changes) {
@@ -143,7 +142,9 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
         std::to_string(result.candidates.positions.size()) +
         " candidate base positions. Lines: each configuration's route from the start "
         "through "
-        "its stations' base positions. Numbers: the route's stops in visiting order; a "
+        "its stations' base positions, as straight segments (the robot drives the "
+        "drivable "
+        "path between them). Numbers: the route's stops in visiting order; a "
         "stop is "
         "a run of stations at one base position (other headings or arm postures), listed "
         "with its stations in study.md.";
@@ -313,12 +314,14 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
     }
     doc.end_group();
 
-    // Changes by class.
+    // Changes by class; their labels go on top of the routes, drawn later.
     doc.begin_group("changes");
-    svg::TextStyle change_label;
-    change_label.size = 11.0;
-    change_label.bold = true;
-    change_label.halo = 3.0;
+    struct Label {
+        Point at;
+        bool left = false;
+        std::string text;
+    };
+    std::vector<Label> labels;
     for (const ChangeShapes& s : shapes) {
         const std::string colour = svg::class_colour(s.change->observability_class);
         std::vector<Point> box;
@@ -353,10 +356,8 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
             cy += p.y() / box.size();
         }
         const bool left = 0.5 * (min_x + max_x) > kMapLeft + 0.55 * map_width;
-        change_label.anchor = left ? "end" : "start";
-        change_label.fill = "#111111";
-        doc.text(left ? min_x - 4.0 : max_x + 4.0, cy + 4.0, short_id(s.change->id),
-                 change_label);
+        labels.push_back({Point(left ? min_x - 4.0 : max_x + 4.0, cy + 4.0), left,
+                          short_id(s.change->id)});
     }
     doc.end_group();
 
@@ -424,6 +425,18 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
         doc.end_group();
     }
 
+    doc.begin_group("change labels");
+    svg::TextStyle change_label;
+    change_label.size = 11.0;
+    change_label.bold = true;
+    change_label.halo = 3.0;
+    change_label.fill = "#111111";
+    for (const Label& label : labels) {
+        change_label.anchor = label.left ? "end" : "start";
+        doc.text(label.at.x(), label.at.y(), label.text, change_label);
+    }
+    doc.end_group();
+
     // Start.
     {
         const Point q = to_px(result.start);
@@ -436,8 +449,8 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
         label.size = 11.5;
         label.bold = true;
         label.halo = 3.0;
-        label.anchor = "middle";
-        doc.text(q.x(), q.y() - 12.0, "start", label);
+        label.anchor = "end";
+        doc.text(q.x() - 11.0, q.y() + 4.0, "start", label);
     }
 
     svg::Style frame;

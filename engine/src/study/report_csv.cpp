@@ -35,8 +35,8 @@ std::string visibility_matrix_csv(const std::vector<Capability>& sweeps,
         for (int p = 0; p < static_cast<int>(capability.poses.size()); ++p) {
             const SensorPose& pose = capability.poses[p];
             const BasePose& base = candidates.base_poses[pose.base_pose];
-            csv += std::string(to_string(pose.sensor)) + "," + fixed(base.xy.x(), 6) + "," +
-                   fixed(base.xy.y(), 6) + "," + fixed(base.yaw, 7) + "," +
+            csv += std::string(to_string(pose.sensor)) + "," + fixed(base.xy.x(), 6) +
+                   "," + fixed(base.xy.y(), 6) + "," + fixed(base.yaw, 7) + "," +
                    (pose.posture < 0 ? "" : cell(robot.postures[pose.posture].name));
             for (int c = 0; c < capability.visibility.rows(); ++c) {
                 csv += "," + fixed(capability.visibility(c, p), 4);

@@ -40,10 +40,8 @@ int admissible_poses(const StudyResult& result, Configuration configuration, int
 
 }  // namespace
 
-std::string study_csv(const StudyResult& result, const SceneBundle& bundle,
-                      const Robot& robot) {
-    (void)bundle;
-    (void)robot;
+std::string study_csv(const StudyResult& result, const SceneBundle& /*bundle*/,
+                      const Robot& /*robot*/) {
     std::string csv =
         "configuration,deviation,class,type,detected,distance_m,resolved_by,"
         "best_visible_fraction,miss,admissible_poses\n";

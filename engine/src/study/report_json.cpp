@@ -14,12 +14,14 @@ using jsonfmt::rounded;
 
 namespace {
 
-json pose_entry(const SensorPose& pose, const CandidateSet& candidates, const Robot& robot) {
+json pose_entry(const SensorPose& pose, const CandidateSet& candidates,
+                const Robot& robot) {
     const BasePose& base = candidates.base_poses[pose.base_pose];
     json entry;
     entry["sensor"] = to_string(pose.sensor);
     entry["base"] = {rounded(base.xy.x()), rounded(base.xy.y()), rounded(base.yaw, 7)};
-    entry["posture"] = pose.posture < 0 ? json(nullptr) : json(robot.postures[pose.posture].name);
+    entry["posture"] =
+        pose.posture < 0 ? json(nullptr) : json(robot.postures[pose.posture].name);
     const Pose p = pose_from_isometry(pose.world_from_camera);
     entry["xyz"] = rounded(p.xyz);
     entry["rpy"] = rounded(p.rpy);
@@ -27,8 +29,10 @@ json pose_entry(const SensorPose& pose, const CandidateSet& candidates, const Ro
 }
 
 json camera_envelope_entry(const CameraEnvelope& e) {
-    return {{"posture", e.name},          {"height", rounded(e.height, 4)},
-            {"pitch", rounded(e.pitch, 4)}, {"reach", rounded(e.reach, 4)},
+    return {{"posture", e.name},
+            {"height", rounded(e.height, 4)},
+            {"pitch", rounded(e.pitch, 4)},
+            {"reach", rounded(e.reach, 4)},
             {"numeric_reach", rounded(e.numeric_reach, 4)}};
 }
 
@@ -69,7 +73,8 @@ json envelope_entry(const EnvelopeReport& report) {
                       {"reach", rounded(report.chassis.reach, 4)},
                       {"numeric_reach", rounded(report.chassis.numeric_reach, 4)}};
     json wrist = json::array();
-    for (const CameraEnvelope& e : report.wrist) wrist.push_back(camera_envelope_entry(e));
+    for (const CameraEnvelope& e : report.wrist)
+        wrist.push_back(camera_envelope_entry(e));
     doc["wrist"] = std::move(wrist);
     doc["wrist_reach"] = rounded(report.wrist_reach, 4);
     doc["band"] = report.band ? json(rounded(*report.band, 4)) : json(nullptr);
@@ -112,9 +117,12 @@ json optional_number(const std::optional<double>& value, int digits) {
 
 }  // namespace
 
-std::string paths_json(const PathStatistics& paths) { return paths_entry(paths).dump(2) + "\n"; }
+std::string paths_json(const PathStatistics& paths) {
+    return paths_entry(paths).dump(2) + "\n";
+}
 
-std::string study_json(const StudyResult& study, const SceneBundle& bundle, const Robot& robot) {
+std::string study_json(const StudyResult& study, const SceneBundle& bundle,
+                       const Robot& robot) {
     json doc;
     doc["scene"] = study.scene_name;
     json configurations = json::object();
@@ -129,7 +137,8 @@ std::string study_json(const StudyResult& study, const SceneBundle& bundle, cons
                  {"type", to_string(o.type)},
                  {"detected", o.detected},
                  {"distance_m", optional_number(o.distance, 3)},
-                 {"resolved_by", o.resolved_by ? json(to_string(*o.resolved_by)) : json(nullptr)},
+                 {"resolved_by",
+                  o.resolved_by ? json(to_string(*o.resolved_by)) : json(nullptr)},
                  {"best_visible_fraction", rounded(o.best_visibility, 4)},
                  {"miss", o.miss.empty() ? json(nullptr) : json(o.miss)}});
         }
@@ -138,17 +147,20 @@ std::string study_json(const StudyResult& study, const SceneBundle& bundle, cons
         for (const RouteStation& s : r.route.stations) {
             const Viewpoint& v = study.viewpoints[s.viewpoint];
             const BasePose& base = study.candidates.base_poses[v.base_pose];
-            stations.push_back({{"base", {rounded(base.xy.x()), rounded(base.xy.y()), rounded(base.yaw, 7)}},
-                                {"posture", robot.postures[v.posture].name},
-                                {"step_m", rounded(s.step, 3)},
-                                {"cumulative_m", rounded(s.cumulative, 3)}});
+            stations.push_back(
+                {{"base",
+                  {rounded(base.xy.x()), rounded(base.xy.y()), rounded(base.yaw, 7)}},
+                 {"posture", robot.postures[v.posture].name},
+                 {"step_m", rounded(s.step, 3)},
+                 {"cumulative_m", rounded(s.cumulative, 3)}});
         }
         routes[to_string(r.configuration)] = std::move(stations);
         budget_used[to_string(r.configuration)] = rounded(r.route.budget_used, 3);
     }
     doc["configurations"] = std::move(configurations);
-    doc["pose_counts"] = {{"chassis", capability_entry(study.chassis_capability, bundle.scenario)},
-                          {"wrist", capability_entry(study.wrist_capability, bundle.scenario)}};
+    doc["pose_counts"] = {
+        {"chassis", capability_entry(study.chassis_capability, bundle.scenario)},
+        {"wrist", capability_entry(study.wrist_capability, bundle.scenario)}};
     json chassis_capability = json::array();
     for (std::size_t i = 0; i < bundle.scenario.changes.size(); ++i) {
         if (study.chassis_capability.admissible_counts[i] > 0) {
@@ -189,7 +201,8 @@ std::string poses_json(const CandidateSet& candidates, const Robot& robot,
     doc["base_poses"] = candidates.base_poses.size();
     doc["sensor_poses"] = {{"chassis", chassis.size()}, {"wrist", wrist.size()}};
     doc["grid_origin"] = rounded(candidates.grid_origin);
-    doc["start"] = candidates.start_position < 0 ? json(nullptr) : rounded(candidates.start());
+    doc["start"] =
+        candidates.start_position < 0 ? json(nullptr) : rounded(candidates.start());
     json poses = json::array();
     for (const SensorPose& p : chassis) poses.push_back(pose_entry(p, candidates, robot));
     for (const SensorPose& p : wrist) poses.push_back(pose_entry(p, candidates, robot));

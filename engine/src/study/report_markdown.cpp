@@ -220,7 +220,7 @@ void results_section(std::string& out, const StudyResult& result) {
         "but the greedy route, planned on the nominal model, did not visit one.\n\n";
 }
 
-void outcome_tables(std::string& out, const StudyResult& result, const Robot& robot) {
+void outcome_tables(std::string& out, const StudyResult& result) {
     out += "## Changes per configuration\n\n";
     for (const ConfigurationResult& r : result.configurations) {
         out += "### " + std::string(to_string(r.configuration)) + "\n\n";
@@ -240,7 +240,6 @@ void outcome_tables(std::string& out, const StudyResult& result, const Robot& ro
         }
         out += "\n";
     }
-    (void)robot;
 }
 
 void capability_table(std::string& out, const StudyResult& result,
@@ -470,7 +469,7 @@ std::string study_markdown(const StudyResult& result, const SceneBundle& bundle,
            " arm postures).\n\n";
 
     results_section(out, result);
-    outcome_tables(out, result, robot);
+    outcome_tables(out, result);
     capability_table(out, result, bundle);
     medians_section(out, result);
     paths_section(out, result);

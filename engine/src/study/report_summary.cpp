@@ -14,7 +14,8 @@ std::string format(const char* pattern, auto... args) {
     return buffer;
 }
 
-int admissible_poses(const StudyResult& study, Configuration configuration, std::size_t change) {
+int admissible_poses(const StudyResult& study, Configuration configuration,
+                     std::size_t change) {
     int count = 0;
     if (configuration != Configuration::kWrist) {
         count += study.chassis_capability.admissible_counts[change];
@@ -27,50 +28,61 @@ int admissible_poses(const StudyResult& study, Configuration configuration, std:
 
 std::size_t pose_total(const StudyResult& study, Configuration configuration) {
     std::size_t total = 0;
-    if (configuration != Configuration::kWrist) total += study.chassis_capability.poses.size();
-    if (configuration != Configuration::kChassis) total += study.wrist_capability.poses.size();
+    if (configuration != Configuration::kWrist)
+        total += study.chassis_capability.poses.size();
+    if (configuration != Configuration::kChassis)
+        total += study.wrist_capability.poses.size();
     return total;
 }
 
 }  // namespace
 
 std::string study_summary(const StudyResult& study, const SceneBundle& bundle) {
-    std::string text = format("deltaseek study: %s, %zu changes, %zu candidate base poses, start (%.3f, %.3f)\n",
-                              study.scene_name.c_str(), bundle.scenario.changes.size(),
-                              study.candidates.base_poses.size(), study.start.x(), study.start.y());
+    std::string text = format(
+        "deltaseek study: %s, %zu changes, %zu candidate base poses, start (%.3f, "
+        "%.3f)\n",
+        study.scene_name.c_str(), bundle.scenario.changes.size(),
+        study.candidates.base_poses.size(), study.start.x(), study.start.y());
     for (const ConfigurationResult& r : study.configurations) {
         const char* name = to_string(r.configuration);
         // Per observability class, in first-appearance order.
         std::vector<std::string> classes;
         std::map<std::string, std::pair<int, int>> per_class;
         for (const ChangeOutcome& o : r.outcomes) {
-            const std::string key = o.observability_class.empty() ? "unclassified" : o.observability_class;
+            const std::string key =
+                o.observability_class.empty() ? "unclassified" : o.observability_class;
             if (!per_class.count(key)) classes.push_back(key);
             per_class[key].second += 1;
             per_class[key].first += o.detected ? 1 : 0;
         }
-        text += format("\n%s route: observes %d of %zu (%zu stations, %.2f m driven of the %.1f m budget)\n",
-                       name, r.detected, r.outcomes.size(), r.route.stations.size(),
-                       r.route.budget_used, study.budget);
+        text += format(
+            "\n%s route: observes %d of %zu (%zu stations, %.2f m driven of the %.1f m "
+            "budget)\n",
+            name, r.detected, r.outcomes.size(), r.route.stations.size(),
+            r.route.budget_used, study.budget);
         std::string line = "  by class:";
         for (const std::string& c : classes) {
-            line += format(" %s %d/%d", c.c_str(), per_class[c].first, per_class[c].second);
+            line +=
+                format(" %s %d/%d", c.c_str(), per_class[c].first, per_class[c].second);
         }
         text += line + "\n";
         for (std::size_t i = 0; i < r.outcomes.size(); ++i) {
             const ChangeOutcome& o = r.outcomes[i];
             if (o.detected) {
                 text += format("  %-24s seen at %6.2f m by the %s camera (best V %.3f)\n",
-                               o.change_id.c_str(), *o.distance, to_string(*o.resolved_by),
-                               o.best_visibility);
+                               o.change_id.c_str(), *o.distance,
+                               to_string(*o.resolved_by), o.best_visibility);
             } else if (o.miss == "capability") {
-                text += format("  %-24s missed: capability limit, no admissible %s pose of %zu\n",
-                               o.change_id.c_str(), name, pose_total(study, r.configuration));
+                text += format(
+                    "  %-24s missed: capability limit, no admissible %s pose of %zu\n",
+                    o.change_id.c_str(), name, pose_total(study, r.configuration));
             } else {
-                text += format("  %-24s missed: routing outcome, admissible from %d of %zu %s poses; "
-                               "the route reached none\n",
-                               o.change_id.c_str(), admissible_poses(study, r.configuration, i),
-                               pose_total(study, r.configuration), name);
+                text += format(
+                    "  %-24s missed: routing outcome, admissible from %d of %zu %s "
+                    "poses; "
+                    "the route reached none\n",
+                    o.change_id.c_str(), admissible_poses(study, r.configuration, i),
+                    pose_total(study, r.configuration), name);
             }
         }
     }
@@ -82,15 +94,20 @@ std::string study_summary(const StudyResult& study, const SceneBundle& bundle) {
     }
     text += format("\nchassis capability: %s\n", seen.empty() ? "none" : seen.c_str());
     if (study.median_chassis && study.median_wrist) {
-        text += format("median distance to first observation (changes both routes see): wrist %.1f m, chassis %.1f m\n",
-                       *study.median_wrist, *study.median_chassis);
+        text += format(
+            "median distance to first observation (changes both routes see): wrist %.1f "
+            "m, chassis %.1f m\n",
+            *study.median_wrist, *study.median_chassis);
     }
-    text += format("drivable / straight-line distance over %d pairs: mean %.3f, SD %.3f, max %.2f\n",
-                   study.paths.pairs, study.paths.mean_ratio, study.paths.sd_ratio, study.paths.max_ratio);
-    text += format("vertical reach: chassis %.3f m, wrist %.3f m", study.envelope.chassis.reach,
-                   study.envelope.wrist_reach);
+    text += format(
+        "drivable / straight-line distance over %d pairs: mean %.3f, SD %.3f, max %.2f\n",
+        study.paths.pairs, study.paths.mean_ratio, study.paths.sd_ratio,
+        study.paths.max_ratio);
+    text += format("vertical reach: chassis %.3f m, wrist %.3f m",
+                   study.envelope.chassis.reach, study.envelope.wrist_reach);
     if (study.envelope.ceiling) {
-        text += format(", ceiling %.3f m, wrist-only band %.3f m", *study.envelope.ceiling, *study.envelope.band);
+        text += format(", ceiling %.3f m, wrist-only band %.3f m",
+                       *study.envelope.ceiling, *study.envelope.band);
     }
     return text + "\n";
 }
