@@ -9,7 +9,7 @@ namespace {
 using namespace deltaseek;
 
 class HallB : public benchmark::Fixture {
-public:
+  public:
     void SetUp(const benchmark::State&) override {
         if (!robot_.postures.empty()) return;
         scene_ = load_scene_folder(default_scene_dir());
@@ -22,7 +22,7 @@ public:
         benchmark::DoNotOptimize(wrist_poses(candidates_, robot_));  // warm-up
     }
 
-protected:
+  protected:
     SceneBundle scene_;
     Robot robot_;
     CandidateOptions options_;

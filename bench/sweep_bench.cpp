@@ -30,7 +30,8 @@ const Workload& workload() {
 // args: backend (0 embree, 1 scalar), threads, dense (0: 1 m grid x 4 yaws = 1,440
 // poses; 1: 0.5 m grid x 16 yaws, both sensors).
 void SweepHallB(benchmark::State& state) {
-    const auto backend = state.range(0) == 0 ? kernels::Backend::kEmbree : kernels::Backend::kScalar;
+    const auto backend =
+        state.range(0) == 0 ? kernels::Backend::kEmbree : kernels::Backend::kScalar;
     const int threads = static_cast<int>(state.range(1));
     const bool dense = state.range(2) == 1;
     const Workload& w = workload();
@@ -39,14 +40,14 @@ void SweepHallB(benchmark::State& state) {
     std::int64_t rays = 0;
     std::size_t poses = 0;
     // Warm-up outside the timed loop.
-    benchmark::DoNotOptimize(sweep_capability(w.scene, w.robot, candidates, Sensor::kChassis,
-                                              actual, w.robot.camera));
+    benchmark::DoNotOptimize(sweep_capability(w.scene, w.robot, candidates,
+                                              Sensor::kChassis, actual, w.robot.camera));
     for (auto _ : state) {
         rays = 0;
         poses = 0;
         for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
-            const Capability c =
-                sweep_capability(w.scene, w.robot, candidates, sensor, actual, w.robot.camera);
+            const Capability c = sweep_capability(w.scene, w.robot, candidates, sensor,
+                                                  actual, w.robot.camera);
             rays += c.stats.rays;
             poses += c.poses.size();
             benchmark::DoNotOptimize(c.admissible_counts.data());
@@ -83,7 +84,12 @@ void StudyHallB(benchmark::State& state) {
     }
 }
 
-BENCHMARK(StudyHallB)->ArgName("threads")->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(StudyHallB)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

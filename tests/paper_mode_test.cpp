@@ -29,25 +29,32 @@ const HallB& hall_b() {
 TEST(PaperMode, WristCameraHeights) {
     const std::vector<double> expected = {0.612, 1.019, 0.291, 0.684, 0.684};
     for (std::size_t k = 0; k < expected.size(); ++k) {
-        const Eigen::Isometry3d camera = base_from_wrist_camera(hall_b().robot, hall_b().robot.postures[k].q);
-        EXPECT_NEAR(camera.translation().z(), expected[k], 5e-4) << hall_b().robot.postures[k].name;
+        const Eigen::Isometry3d camera =
+            base_from_wrist_camera(hall_b().robot, hall_b().robot.postures[k].q);
+        EXPECT_NEAR(camera.translation().z(), expected[k], 5e-4)
+            << hall_b().robot.postures[k].name;
     }
     EXPECT_NEAR(hall_b().robot.base_from_chassis_camera.translation().z(), 0.4175, 1e-4);
 }
 
 TEST(PaperMode, ChassisPoseCountsPerChange) {
-    const CandidateSet candidates = generate_candidates(hall_b().scene.nominal, hall_b().candidates());
+    const CandidateSet candidates =
+        generate_candidates(hall_b().scene.nominal, hall_b().candidates());
     for (const auto backend : {kernels::Backend::kEmbree, kernels::Backend::kScalar}) {
         const VisibilityEngine actual(hall_b().scene.actual, {backend, 2});
-        const Capability chassis = sweep_capability(hall_b().scene, hall_b().robot, candidates,
-                                                    Sensor::kChassis, actual, hall_b().robot.camera);
+        const Capability chassis =
+            sweep_capability(hall_b().scene, hall_b().robot, candidates, Sensor::kChassis,
+                             actual, hall_b().robot.camera);
         EXPECT_EQ(chassis.poses.size(), 240u);
-        EXPECT_EQ(chassis.admissible_counts, (std::vector<int>{30, 23, 0, 0, 10, 14, 16, 29}));
-        const Capability wrist = sweep_capability(hall_b().scene, hall_b().robot, candidates,
-                                                  Sensor::kWrist, actual, hall_b().robot.camera);
+        EXPECT_EQ(chassis.admissible_counts,
+                  (std::vector<int>{30, 23, 0, 0, 10, 14, 16, 29}));
+        const Capability wrist =
+            sweep_capability(hall_b().scene, hall_b().robot, candidates, Sensor::kWrist,
+                             actual, hall_b().robot.camera);
         EXPECT_EQ(wrist.poses.size(), 1200u);
         for (std::size_t c = 0; c < wrist.admissible_counts.size(); ++c) {
-            EXPECT_GT(wrist.admissible_counts[c], 0) << hall_b().scene.scenario.changes[c].id;
+            EXPECT_GT(wrist.admissible_counts[c], 0)
+                << hall_b().scene.scenario.changes[c].id;
         }
     }
 }
@@ -63,9 +70,11 @@ TEST(PaperMode, StudyRoutes) {
     const ConfigurationResult& wrist = study.configurations[1];
     EXPECT_EQ(chassis.detected, 5);
     EXPECT_EQ(wrist.detected, 8);
-    const std::vector<bool> chassis_seen = {true, true, false, false, true, false, true, true};
+    const std::vector<bool> chassis_seen = {true, true,  false, false,
+                                            true, false, true,  true};
     for (std::size_t c = 0; c < chassis_seen.size(); ++c) {
-        EXPECT_EQ(chassis.outcomes[c].detected, chassis_seen[c]) << chassis.outcomes[c].change_id;
+        EXPECT_EQ(chassis.outcomes[c].detected, chassis_seen[c])
+            << chassis.outcomes[c].change_id;
     }
     EXPECT_EQ(chassis.outcomes[2].miss, "capability");  // H1
     EXPECT_EQ(chassis.outcomes[3].miss, "capability");  // H2

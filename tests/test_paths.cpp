@@ -1,12 +1,12 @@
 #include "test_paths.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace deltaseek::test {
 namespace {
@@ -33,7 +33,9 @@ std::string slurp(const std::filesystem::path& path) {
 std::string source_dir() { return DELTASEEK_SOURCE_DIR; }
 std::string hall_b_dir() { return source_dir() + "/scenes/hall_b"; }
 std::string robot_path() { return source_dir() + "/scenes/robots/husky_a300_ur5e.yaml"; }
-std::string shared_reference_dir() { return source_dir() + "/../shared/reference/deltaseek"; }
+std::string shared_reference_dir() {
+    return source_dir() + "/../shared/reference/deltaseek";
+}
 std::string cli_path() { return DELTASEEK_CLI_PATH; }
 
 std::string write_temp_file(const std::string& name, const std::string& content) {

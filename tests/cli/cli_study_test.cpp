@@ -34,7 +34,8 @@ TEST(CliSweep, ChassisJsonContract) {
 TEST(CliSweep, BothWithMatrixAndThreadsAgree) {
     const std::string matrix = test::write_temp_file("sweep_matrix.csv", "");
     std::filesystem::remove(matrix);
-    const auto one = deltaseek("sweep --sensor both --json --threads 1 --matrix " + matrix);
+    const auto one =
+        deltaseek("sweep --sensor both --json --threads 1 --matrix " + matrix);
     ASSERT_EQ(one.status, 0) << one.err;
     const auto two = deltaseek("sweep --sensor both --json --threads 2 --backend scalar");
     ASSERT_EQ(two.status, 0) << two.err;
@@ -46,7 +47,8 @@ TEST(CliSweep, BothWithMatrixAndThreadsAgree) {
     std::ifstream csv(matrix);
     std::string header;
     std::getline(csv, header);
-    EXPECT_EQ(header.rfind("sensor,base_x,base_y,base_yaw,posture,T1-pallet-stack", 0), 0u);
+    EXPECT_EQ(header.rfind("sensor,base_x,base_y,base_yaw,posture,T1-pallet-stack", 0),
+              0u);
     int rows = 0;
     for (std::string line; std::getline(csv, line);) ++rows;
     EXPECT_EQ(rows, 1440);
@@ -68,10 +70,13 @@ TEST(CliStudy, SummaryNamesCapabilityAndRoutingMisses) {
     const auto result = deltaseek("study --quiet");
     ASSERT_EQ(result.status, 0) << result.err;
     EXPECT_TRUE(result.err.empty()) << result.err;
-    EXPECT_NE(result.out.find("chassis route: observes 5 of 8"), std::string::npos) << result.out;
+    EXPECT_NE(result.out.find("chassis route: observes 5 of 8"), std::string::npos)
+        << result.out;
     EXPECT_NE(result.out.find("wrist route: observes 8 of 8"), std::string::npos);
-    EXPECT_NE(result.out.find("H1-rack-tote             missed: capability limit"), std::string::npos);
-    EXPECT_NE(result.out.find("I2-standing-panel        missed: routing outcome, admissible from 14 of 240"),
+    EXPECT_NE(result.out.find("H1-rack-tote             missed: capability limit"),
+              std::string::npos);
+    EXPECT_NE(result.out.find("I2-standing-panel        missed: routing outcome, "
+                              "admissible from 14 of 240"),
               std::string::npos);
 }
 
@@ -81,7 +86,8 @@ TEST(CliStudy, JsonContractAndOutFolder) {
     const std::string out = std::filesystem::path(dir).parent_path().string();
     const auto result = deltaseek("study --json --out " + out);
     ASSERT_EQ(result.status, 0) << result.err;
-    EXPECT_NE(result.err.find("capability sweep"), std::string::npos) << "progress on stderr";
+    EXPECT_NE(result.err.find("capability sweep"), std::string::npos)
+        << "progress on stderr";
     const auto doc = nlohmann::json::parse(result.out);
     const auto& chassis = doc["configurations"]["chassis"];
     ASSERT_EQ(chassis.size(), 8u);
@@ -108,14 +114,16 @@ TEST(CliStudy, JsonContractAndOutFolder) {
     std::stringstream text;
     text << written.rdbuf();
     EXPECT_EQ(nlohmann::json::parse(text.str()), doc);
-    for (const char* name : {"study.csv", "study.md", "index.html", "figure_envelope.svg",
-                             "figure_pose_share.svg", "figure_distance.svg", "figure_room_map.svg"}) {
+    for (const char* name :
+         {"study.csv", "study.md", "index.html", "figure_envelope.svg",
+          "figure_pose_share.svg", "figure_distance.svg", "figure_room_map.svg"}) {
         EXPECT_TRUE(std::filesystem::exists(out + "/" + name)) << name;
     }
 }
 
 TEST(CliStudy, OptionsAndBadInput) {
-    auto result = deltaseek("study --quiet --json --config chassis --budget 10 --start 4 -4");
+    auto result =
+        deltaseek("study --quiet --json --config chassis --budget 10 --start 4 -4");
     ASSERT_EQ(result.status, 0) << result.err;
     const auto doc = nlohmann::json::parse(result.out);
     EXPECT_TRUE(doc["configurations"].contains("chassis"));

@@ -33,7 +33,8 @@ TEST(Cli, PosesJsonContract) {
 }
 
 TEST(Cli, PosesOptions) {
-    const auto result = deltaseek("poses --json --spacing 0.5 --yaws 16 --room 2.9 -6.2 9.9 6.3");
+    const auto result =
+        deltaseek("poses --json --spacing 0.5 --yaws 16 --room 2.9 -6.2 9.9 6.3");
     ASSERT_EQ(result.status, 0) << result.err;
     const auto doc = nlohmann::json::parse(result.out);
     EXPECT_EQ(doc["base_poses"].get<int>(), 16 * doc["positions"].get<int>());
@@ -41,8 +42,8 @@ TEST(Cli, PosesOptions) {
 
 TEST(Cli, ManifestWithoutRoomUsesTheWholeScene) {
     const std::string dir = test::hall_b_dir();
-    const auto result = deltaseek("poses --json --manifest " + dir + "/nominal.yaml --scenario " +
-                                  dir + "/changes.yaml");
+    const auto result = deltaseek("poses --json --manifest " + dir +
+                                  "/nominal.yaml --scenario " + dir + "/changes.yaml");
     ASSERT_EQ(result.status, 0) << result.err;
     EXPECT_GT(nlohmann::json::parse(result.out)["positions"].get<int>(), 60);
 }
@@ -70,7 +71,8 @@ TEST(Cli, EnvelopeFarOption) {
 }
 
 TEST(Cli, EveryCommandHasHelp) {
-    for (const char* command : {"", "poses ", "envelope ", "sweep ", "paths ", "study "}) {
+    for (const char* command :
+         {"", "poses ", "envelope ", "sweep ", "paths ", "study "}) {
         const auto result = deltaseek(std::string(command) + "--help");
         EXPECT_EQ(result.status, 0) << command;
         EXPECT_NE(result.out.find("Usage"), std::string::npos) << command;
@@ -79,9 +81,12 @@ TEST(Cli, EveryCommandHasHelp) {
 
 TEST(Cli, BadInputExitsTwoWithOneLocatedLineAndWritesNothing) {
     const std::string manifest =
-        test::write_temp_file("cli_bad.yaml", "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0]}\n    geometry: {type: box, size: [1, 1, 1]}\n");
+        test::write_temp_file("cli_bad.yaml",
+                              "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: "
+                              "[0, 0]}\n    geometry: {type: box, size: [1, 1, 1]}\n");
     const std::string out = manifest + ".json";
-    const auto result = deltaseek("poses --json --manifest " + manifest + " --out " + out);
+    const auto result =
+        deltaseek("poses --json --manifest " + manifest + " --out " + out);
     EXPECT_EQ(result.status, 2);
     EXPECT_EQ(result.err, manifest + ":4: element 'a': 'xyz' needs 3 numbers, got 2\n");
     EXPECT_TRUE(result.out.empty());
@@ -91,8 +96,10 @@ TEST(Cli, BadInputExitsTwoWithOneLocatedLineAndWritesNothing) {
 TEST(Cli, BadScenarioAndBadFlags) {
     const std::string dir = test::hall_b_dir();
     const std::string scenario = test::write_temp_file(
-        "cli_bad_scenario.yaml", "scenario: {id: x}\ndeviations:\n  - {id: c, type: melted, target: x}\n");
-    auto result = deltaseek("poses --manifest " + dir + "/nominal.yaml --scenario " + scenario);
+        "cli_bad_scenario.yaml",
+        "scenario: {id: x}\ndeviations:\n  - {id: c, type: melted, target: x}\n");
+    auto result =
+        deltaseek("poses --manifest " + dir + "/nominal.yaml --scenario " + scenario);
     EXPECT_EQ(result.status, 2);
     EXPECT_NE(result.err.find(scenario + ":3: change 'c': unknown change type 'melted'"),
               std::string::npos)

@@ -50,7 +50,8 @@ TEST(Kinematics, WristCameraHeightsOfThePostures) {
     ASSERT_EQ(husky().postures.size(), 5u);
     for (const Posture& posture : husky().postures) {
         const Eigen::Isometry3d camera = base_from_wrist_camera(husky(), posture.q);
-        EXPECT_NEAR(camera.translation().z(), expected.at(posture.name), 5e-4) << posture.name;
+        EXPECT_NEAR(camera.translation().z(), expected.at(posture.name), 5e-4)
+            << posture.name;
     }
 }
 
@@ -62,7 +63,8 @@ TEST(Kinematics, WristCameraLooksLevelAndRolled) {
         EXPECT_NEAR(r(2, 0), 0.0, 1e-6) << posture.name;
         EXPECT_NEAR(std::abs(r(2, 1)), 1.0, 1e-6) << posture.name;
     }
-    const Eigen::Matrix3d forward = base_from_wrist_camera(husky(), husky().posture("forward").q).linear();
+    const Eigen::Matrix3d forward =
+        base_from_wrist_camera(husky(), husky().posture("forward").q).linear();
     EXPECT_NEAR(std::abs(forward(1, 0)), 1.0, 1e-6) << "sideways at zero pan";
 }
 

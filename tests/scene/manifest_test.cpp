@@ -68,7 +68,8 @@ class ManifestBadInput : public ::testing::TestWithParam<BadManifest> {};
 
 TEST_P(ManifestBadInput, SaysFileLineAndWhat) {
     const BadManifest& bad = GetParam();
-    const std::string path = test::write_temp_file(std::string(bad.name) + ".yaml", bad.text);
+    const std::string path =
+        test::write_temp_file(std::string(bad.name) + ".yaml", bad.text);
     try {
         load_manifest(path);
         FAIL() << "accepted a bad manifest";
@@ -76,7 +77,9 @@ TEST_P(ManifestBadInput, SaysFileLineAndWhat) {
         EXPECT_EQ(e.file(), path);
         EXPECT_EQ(e.line(), bad.line) << e.what();
         EXPECT_NE(std::string(e.what()).find(bad.says), std::string::npos) << e.what();
-        EXPECT_EQ(std::string(e.what()).rfind(path + ":" + std::to_string(bad.line) + ": ", 0), 0u)
+        EXPECT_EQ(
+            std::string(e.what()).rfind(path + ":" + std::to_string(bad.line) + ": ", 0),
+            0u)
             << e.what();
     }
 }
@@ -84,24 +87,43 @@ TEST_P(ManifestBadInput, SaysFileLineAndWhat) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, ManifestBadInput,
     ::testing::Values(
-        BadManifest{"syntax", "schema_version: 1\nelements: [\n  {id: a,\n", 4, "YAML syntax error"},
+        BadManifest{"syntax", "schema_version: 1\nelements: [\n  {id: a,\n", 4,
+                    "YAML syntax error"},
         BadManifest{"no_schema", "elements: []\n", 1, "missing field 'schema_version'"},
-        BadManifest{"schema2", "schema_version: 2\nelements: []\n", 1, "unknown schema_version 2"},
-        BadManifest{"no_pose", "schema_version: 1\nelements:\n  - id: a\n    geometry: {type: box, size: [1, 1, 1]}\n",
+        BadManifest{"schema2", "schema_version: 2\nelements: []\n", 1,
+                    "unknown schema_version 2"},
+        BadManifest{"no_pose",
+                    "schema_version: 1\nelements:\n  - id: a\n    geometry: {type: box, "
+                    "size: [1, 1, 1]}\n",
                     3, "element 'a': missing field 'pose'"},
-        BadManifest{"typed", "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, zero, 0]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
+        BadManifest{"typed",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, zero, "
+                    "0]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
                     4, "must be a number, got 'zero'"},
-        BadManifest{"nan", "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, .nan]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
+        BadManifest{"nan",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, "
+                    ".nan]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
                     4, "must be a finite number"},
-        BadManifest{"size0", "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, 0]}\n    geometry: {type: box, size: [1, 0, 1]}\n",
+        BadManifest{"size0",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, "
+                    "0]}\n    geometry: {type: box, size: [1, 0, 1]}\n",
                     5, "size needs 3 positive numbers"},
-        BadManifest{"size2", "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, 0]}\n    geometry: {type: box, size: [1, 1]}\n",
+        BadManifest{"size2",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, "
+                    "0]}\n    geometry: {type: box, size: [1, 1]}\n",
                     5, "'size' needs 3 numbers, got 2"},
-        BadManifest{"shape", "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, 0]}\n    geometry: {type: cone, size: [1, 1, 1]}\n",
+        BadManifest{"shape",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, "
+                    "0]}\n    geometry: {type: cone, size: [1, 1, 1]}\n",
                     5, "unknown geometry type 'cone'"},
-        BadManifest{"dup", "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, 0]}\n    geometry: {type: box, size: [1, 1, 1]}\n  - id: a\n    pose: {xyz: [0, 0, 0]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
-                    6, "duplicate element id 'a'"},
-        BadManifest{"elements_map", "schema_version: 1\nelements: {a: 1}\n", 2, "'elements' must be a list"}),
+        BadManifest{
+            "dup",
+            "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, 0]}\n    "
+            "geometry: {type: box, size: [1, 1, 1]}\n  - id: a\n    pose: {xyz: [0, 0, "
+            "0]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
+            6, "duplicate element id 'a'"},
+        BadManifest{"elements_map", "schema_version: 1\nelements: {a: 1}\n", 2,
+                    "'elements' must be a list"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(Manifest, MissingFile) {

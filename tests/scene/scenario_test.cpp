@@ -28,12 +28,14 @@ elements:
 )";
 
 const Scene& nominal() {
-    static const Scene scene = load_manifest(test::write_temp_file("nominal5.yaml", kNominal));
+    static const Scene scene =
+        load_manifest(test::write_temp_file("nominal5.yaml", kNominal));
     return scene;
 }
 
 TEST(Scenario, AllFiveOperations) {
-    const std::string path = test::write_temp_file("five.yaml", R"(scenario: {id: five, seed: 3}
+    const std::string path =
+        test::write_temp_file("five.yaml", R"(scenario: {id: five, seed: 3}
 deviations:
   - {id: c1, type: displaced, target: wall, translation: [0.5, 0, 0]}
   - {id: c2, type: rotated, target: column, rotation: [0, 0, 0.25]}
@@ -97,7 +99,8 @@ class ScenarioBadInput : public ::testing::TestWithParam<BadScenario> {};
 
 TEST_P(ScenarioBadInput, SaysFileLineAndWhat) {
     const BadScenario& bad = GetParam();
-    const std::string path = test::write_temp_file(std::string("s_") + bad.name + ".yaml", bad.text);
+    const std::string path =
+        test::write_temp_file(std::string("s_") + bad.name + ".yaml", bad.text);
     try {
         load_scenario(path, nominal());
         FAIL() << "accepted a bad scenario";
@@ -111,24 +114,41 @@ TEST_P(ScenarioBadInput, SaysFileLineAndWhat) {
 INSTANTIATE_TEST_SUITE_P(
     Cases, ScenarioBadInput,
     ::testing::Values(
-        BadScenario{"type", "scenario: {id: x}\ndeviations:\n  - {id: c, type: teleported, target: wall}\n", 3,
-                    "unknown change type 'teleported'"},
-        BadScenario{"target", "scenario: {id: x}\ndeviations:\n  - {id: c, type: missing, target: roof}\n", 3,
-                    "target 'roof' is not an element"},
-        BadScenario{"twice", "scenario: {id: x}\ndeviations:\n  - {id: a, type: missing, target: wall}\n  - {id: b, type: displaced, target: wall, translation: [1, 0, 0]}\n",
-                    4, "already has change 'a'"},
-        BadScenario{"no_translation", "scenario: {id: x}\ndeviations:\n  - {id: c, type: displaced, target: wall}\n", 3,
-                    "missing field 'translation'"},
-        BadScenario{"scale", "scenario: {id: x}\ndeviations:\n  - {id: c, type: resized, target: wall, scale_factors: [1, -1, 1]}\n", 3,
-                    "scale_factors must be 3 numbers > 0"},
-        BadScenario{"inf", "scenario: {id: x}\ndeviations:\n  - {id: c, type: displaced, target: wall, translation: [.inf, 0, 0]}\n", 3,
-                    "must be a finite number"},
+        BadScenario{"type",
+                    "scenario: {id: x}\ndeviations:\n  - {id: c, type: teleported, "
+                    "target: wall}\n",
+                    3, "unknown change type 'teleported'"},
+        BadScenario{
+            "target",
+            "scenario: {id: x}\ndeviations:\n  - {id: c, type: missing, target: roof}\n",
+            3, "target 'roof' is not an element"},
+        BadScenario{
+            "twice",
+            "scenario: {id: x}\ndeviations:\n  - {id: a, type: missing, target: wall}\n  "
+            "- {id: b, type: displaced, target: wall, translation: [1, 0, 0]}\n",
+            4, "already has change 'a'"},
+        BadScenario{"no_translation",
+                    "scenario: {id: x}\ndeviations:\n  - {id: c, type: displaced, "
+                    "target: wall}\n",
+                    3, "missing field 'translation'"},
+        BadScenario{"scale",
+                    "scenario: {id: x}\ndeviations:\n  - {id: c, type: resized, target: "
+                    "wall, scale_factors: [1, -1, 1]}\n",
+                    3, "scale_factors must be 3 numbers > 0"},
+        BadScenario{"inf",
+                    "scenario: {id: x}\ndeviations:\n  - {id: c, type: displaced, "
+                    "target: wall, translation: [.inf, 0, 0]}\n",
+                    3, "must be a finite number"},
         BadScenario{"schema", "schema_version: 7\nscenario: {id: x}\ndeviations: []\n", 1,
                     "unknown schema_version 7"},
         BadScenario{"no_scenario", "deviations: []\n", 1, "missing field 'scenario'"},
-        BadScenario{"taken", "scenario: {id: x}\ndeviations:\n  - id: c\n    type: unexpected\n    element:\n      id: wall\n      pose: {xyz: [0, 0, 0]}\n      geometry: {type: box, size: [1, 1, 1]}\n",
+        BadScenario{"taken",
+                    "scenario: {id: x}\ndeviations:\n  - id: c\n    type: unexpected\n   "
+                    " element:\n      id: wall\n      pose: {xyz: [0, 0, 0]}\n      "
+                    "geometry: {type: box, size: [1, 1, 1]}\n",
                     3, "already in the nominal scene"},
-        BadScenario{"syntax", "scenario: {id: x\ndeviations: []\n", 2, "YAML syntax error"}),
+        BadScenario{"syntax", "scenario: {id: x\ndeviations: []\n", 2,
+                    "YAML syntax error"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -12,18 +12,19 @@ namespace deltaseek {
 
 // The highest world z a camera can see at its axial far cutoff (reference-model §3).
 struct CameraEnvelope {
-    std::string name;      // "chassis" or the wrist posture
-    double height = 0.0;   // camera centre above the floor
-    double pitch = 0.0;    // optical axis below the horizon, radians
-    double tan_half = 0.0; // half-angle tangent of the image axis nearest vertical
-    double reach = 0.0;    // closed form: height + far * (cos(pitch) * tan_half - sin(pitch))
+    std::string name;       // "chassis" or the wrist posture
+    double height = 0.0;    // camera centre above the floor
+    double pitch = 0.0;     // optical axis below the horizon, radians
+    double tan_half = 0.0;  // half-angle tangent of the image axis nearest vertical
+    double reach =
+        0.0;  // closed form: height + far * (cos(pitch) * tan_half - sin(pitch))
     double numeric_reach = 0.0;  // max z over samples of the far-plane edges
 };
 
 struct HeightChange {
     std::string id;
-    double bottom = 0.0;          // lowest z of the changed element's box
-    double above_chassis = 0.0;   // bottom - chassis reach
+    double bottom = 0.0;         // lowest z of the changed element's box
+    double above_chassis = 0.0;  // bottom - chassis reach
 };
 
 struct EnvelopeReport {

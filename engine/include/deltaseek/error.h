@@ -9,7 +9,7 @@ namespace deltaseek {
 // what() reads "FILE:LINE: message" (or "FILE: message" when no line is known),
 // ready to print as one line. Lines are 1-based.
 class InputError : public std::runtime_error {
-public:
+  public:
     InputError(std::string file, int line, const std::string& message);
     InputError(std::string file, const std::string& message);
 
@@ -17,7 +17,7 @@ public:
     int line() const { return line_; }  // 0 when unknown
     const std::string& message() const { return message_; }
 
-private:
+  private:
     std::string file_;
     int line_ = 0;
     std::string message_;

@@ -30,7 +30,8 @@ std::string sweep_json(const std::vector<Capability>& sweeps, const Scenario& sc
 // The study document (README "deltaseek study"): per configuration and change the
 // route outcome, the exhaustive capability, medians, path statistics, envelope and
 // the routes. No timings, so the bytes depend on the inputs alone.
-std::string study_json(const StudyResult& study, const SceneBundle& bundle, const Robot& robot);
+std::string study_json(const StudyResult& study, const SceneBundle& bundle,
+                       const Robot& robot);
 
 // The terminal summary of a study: observed changes per configuration and class,
 // capability limits versus routing outcomes, distances and medians.
@@ -40,7 +41,8 @@ std::string paths_json(const PathStatistics& paths);
 
 // Everything `deltaseek study --out DIR` writes: study.json, study.csv, study.md,
 // index.html and the SVG figures.
-FileSet study_files(const StudyResult& study, const SceneBundle& bundle, const Robot& robot);
+FileSet study_files(const StudyResult& study, const SceneBundle& bundle,
+                    const Robot& robot);
 
 // The pose x change V matrix as CSV: one row per pose (sensor, base x, y, yaw,
 // posture), one column per change, V to four decimals.

@@ -54,7 +54,7 @@ struct Robot {
     std::string path;
     Eigen::Vector2d footprint_half_extents{0.495, 0.349};
     double circumscribed_radius = 0.606;
-    CameraIntrinsics camera;  // both cameras, paper mode
+    CameraIntrinsics camera;                                 // both cameras, paper mode
     std::map<std::string, CameraIntrinsics> camera_presets;  // named alternatives
     Eigen::Isometry3d base_from_chassis_camera = Eigen::Isometry3d::Identity();
     ArmDescription arm;

@@ -22,8 +22,8 @@ struct Change {
     double severity = 0.0;
     std::string target;              // element id; for kUnexpected the new element's id
     std::optional<Element> element;  // kUnexpected only
-    Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // kDisplaced, world frame
-    Eigen::Vector3d rotation = Eigen::Vector3d::Zero();     // kRotated, added to rpy
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero();    // kDisplaced, world frame
+    Eigen::Vector3d rotation = Eigen::Vector3d::Zero();       // kRotated, added to rpy
     Eigen::Vector3d scale_factors = Eigen::Vector3d::Ones();  // kResized
     int line = 0;
 };

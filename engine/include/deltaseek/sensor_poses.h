@@ -30,7 +30,7 @@ std::vector<SensorPose> chassis_poses(const CandidateSet& candidates, const Robo
 std::vector<SensorPose> wrist_poses(const CandidateSet& candidates, const Robot& robot);
 
 // world_from_camera of one camera at one base pose (posture ignored for kChassis).
-Eigen::Isometry3d world_from_camera(const BasePose& base, const Robot& robot, Sensor sensor,
-                                    int posture);
+Eigen::Isometry3d world_from_camera(const BasePose& base, const Robot& robot,
+                                    Sensor sensor, int posture);
 
 }  // namespace deltaseek

@@ -24,10 +24,10 @@ const char* to_string(Configuration configuration);
 struct StudyOptions {
     CandidateOptions candidates;  // grid, yaws, room, start hint, inflation
     RouteOptions route;           // budget etc.
-    std::vector<Configuration> configurations{Configuration::kChassis, Configuration::kWrist,
-                                              Configuration::kBoth};
+    std::vector<Configuration> configurations{
+        Configuration::kChassis, Configuration::kWrist, Configuration::kBoth};
     VisibilityOptions visibility;
-    CameraIntrinsics camera;      // both cameras
+    CameraIntrinsics camera;  // both cameras
     // Progress lines ("sweep chassis: 240 poses") for long runs; null for none.
     std::function<void(const std::string&)> progress;
 };
@@ -44,10 +44,10 @@ struct ChangeOutcome {
     std::string observability_class;
     ChangeType type = ChangeType::kUnexpected;
     bool detected = false;
-    std::optional<double> distance;           // drivable metres from the first station
-    std::optional<int> station;               // index into the route's stations
-    std::optional<Sensor> resolved_by;        // first camera over the threshold
-    double best_visibility = 0.0;             // best V along the whole route
+    std::optional<double> distance;     // drivable metres from the first station
+    std::optional<int> station;         // index into the route's stations
+    std::optional<Sensor> resolved_by;  // first camera over the threshold
+    double best_visibility = 0.0;       // best V along the whole route
     // Why an undetected change was missed: no admissible pose of this configuration
     // exists ("capability"), or poses exist but the route did not reach one
     // ("routing"). Empty when detected.

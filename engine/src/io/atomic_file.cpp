@@ -1,11 +1,11 @@
 #include "deltaseek/atomic_file.h"
 
+#include <unistd.h>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
-#include <unistd.h>
 
 #include "deltaseek/error.h"
 
@@ -14,10 +14,12 @@ namespace deltaseek {
 void write_file_atomically(const std::string& path, const std::string& content) {
     namespace fs = std::filesystem;
     const fs::path target(path);
-    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    const fs::path folder =
+        target.has_parent_path() ? target.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(folder, ec)) {
-        throw InputError(path, "cannot write: folder '" + folder.string() + "' does not exist");
+        throw InputError(path,
+                         "cannot write: folder '" + folder.string() + "' does not exist");
     }
     const fs::path temporary =
         folder / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
@@ -43,17 +45,21 @@ void write_file_atomically(const std::string& path, const std::string& content) 
 void write_folder_atomically(const std::string& dir, const FileSet& files) {
     namespace fs = std::filesystem;
     const fs::path target = fs::path(dir).lexically_normal();
-    const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    const fs::path parent =
+        target.has_parent_path() ? target.parent_path() : fs::path(".");
     std::error_code ec;
     if (!fs::is_directory(parent, ec)) {
-        throw InputError(dir, "cannot write: folder '" + parent.string() + "' does not exist");
+        throw InputError(dir,
+                         "cannot write: folder '" + parent.string() + "' does not exist");
     }
     if (fs::exists(target, ec) && !fs::is_directory(target, ec)) {
         throw InputError(dir, "cannot write: exists and is not a folder");
     }
     const std::string suffix = std::to_string(::getpid());
-    const fs::path staging = parent / ("." + target.filename().string() + ".new" + suffix);
-    const fs::path retired = parent / ("." + target.filename().string() + ".old" + suffix);
+    const fs::path staging =
+        parent / ("." + target.filename().string() + ".new" + suffix);
+    const fs::path retired =
+        parent / ("." + target.filename().string() + ".old" + suffix);
     fs::remove_all(staging, ec);
     if (!fs::create_directory(staging, ec)) {
         throw InputError(dir, "cannot write: " + ec.message());

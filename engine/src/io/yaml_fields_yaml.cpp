@@ -113,7 +113,8 @@ double Fields::number_or(const std::string& key, double fallback) const {
 double Fields::positive(const std::string& key) const {
     const double value = number(key);
     if (value <= 0.0) {
-        fail_at(required(key), "'" + key + "' must be > 0, got " + required(key).Scalar());
+        fail_at(required(key),
+                "'" + key + "' must be > 0, got " + required(key).Scalar());
     }
     return value;
 }
@@ -121,7 +122,8 @@ double Fields::positive(const std::string& key) const {
 int Fields::integer(const std::string& key) const {
     YAML::Node child = required(key);
     const double value = to_number(child, "'" + key + "'");
-    if (value != std::floor(value)) fail_at(child, "'" + key + "' must be a whole number");
+    if (value != std::floor(value))
+        fail_at(child, "'" + key + "' must be a whole number");
     return static_cast<int>(value);
 }
 
@@ -135,7 +137,8 @@ bool Fields::boolean_or(const std::string& key, bool fallback) const {
     try {
         return child.as<bool>();
     } catch (const YAML::Exception&) {
-        fail_at(child, "'" + key + "' must be true or false, got '" + child.Scalar() + "'");
+        fail_at(child,
+                "'" + key + "' must be true or false, got '" + child.Scalar() + "'");
     }
 }
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Core>
 
 #include "deltaseek/error.h"
 
@@ -19,7 +19,7 @@ namespace deltaseek::yaml {
 YAML::Node load_file(const std::string& path);
 
 class Fields {
-public:
+  public:
     Fields(std::string file, YAML::Node node, std::string context);
 
     const std::string& file() const { return file_; }
@@ -46,14 +46,16 @@ public:
     bool boolean_or(const std::string& key, bool fallback) const;
     Eigen::VectorXd numbers(const std::string& key, int count) const;
     // A list node of exactly `count` finite numbers; `what` names it in messages.
-    Eigen::VectorXd numbers_of(const YAML::Node& value, int count, const std::string& what) const;
+    Eigen::VectorXd numbers_of(const YAML::Node& value, int count,
+                               const std::string& what) const;
     Eigen::Vector3d vector3(const std::string& key) const;
-    Eigen::Vector3d vector3_or(const std::string& key, const Eigen::Vector3d& fallback) const;
+    Eigen::Vector3d vector3_or(const std::string& key,
+                               const Eigen::Vector3d& fallback) const;
 
     [[noreturn]] void fail(const std::string& message) const;
     [[noreturn]] void fail_at(const YAML::Node& node, const std::string& message) const;
 
-private:
+  private:
     double to_number(const YAML::Node& value, const std::string& what) const;
 
     std::string file_;

@@ -17,7 +17,8 @@ Eigen::Isometry3d dh_link(double theta, double d, double a, double alpha) {
 
 Eigen::Isometry3d dh_base_from_flange(const DhTable& dh, const JointVector& q) {
     Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
-    for (int j = 0; j < 6; ++j) transform = transform * dh_link(q[j], dh.d[j], dh.a[j], dh.alpha[j]);
+    for (int j = 0; j < 6; ++j)
+        transform = transform * dh_link(q[j], dh.d[j], dh.a[j], dh.alpha[j]);
     return transform;
 }
 
@@ -29,7 +30,8 @@ Eigen::Isometry3d base_from_wrist_camera(const Robot& robot, const JointVector& 
 
 Eigen::Isometry3d world_from_base(double x, double y, double yaw) {
     Eigen::Isometry3d transform = Eigen::Isometry3d::Identity();
-    transform.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    transform.linear() =
+        Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     transform.translation() << x, y, 0.0;
     return transform;
 }

@@ -88,7 +88,8 @@ CameraIntrinsics camera_preset(const Robot& robot, const std::string& name) {
     if (it == robot.camera_presets.end()) {
         std::string known = "paper";
         for (const auto& [preset, _] : robot.camera_presets) known += ", " + preset;
-        throw InputError(robot.path, "unknown camera preset '" + name + "' (known: " + known + ")");
+        throw InputError(robot.path,
+                         "unknown camera preset '" + name + "' (known: " + known + ")");
     }
     return it->second;
 }
@@ -110,9 +111,9 @@ Robot load_robot(const std::string& path) {
         platform.fail_at(platform.required("footprint_half_extents"),
                          "footprint_half_extents must be > 0");
     }
-    robot.circumscribed_radius =
-        platform.has("circumscribed_radius") ? platform.positive("circumscribed_radius")
-                                             : robot.footprint_half_extents.norm();
+    robot.circumscribed_radius = platform.has("circumscribed_radius")
+                                     ? platform.positive("circumscribed_radius")
+                                     : robot.footprint_half_extents.norm();
     if (robot.circumscribed_radius < robot.footprint_half_extents.norm() - 1e-3) {
         platform.fail_at(platform.required("circumscribed_radius"),
                          "circumscribed_radius is smaller than the footprint's corner "
@@ -124,9 +125,10 @@ Robot load_robot(const std::string& path) {
     if (const auto presets = camera.optional_map("presets")) {
         for (const auto& entry : presets->node()) {
             const std::string name = entry.first.Scalar();
-            if (!entry.second.IsMap()) presets->fail_at(entry.second, "preset '" + name + "' must be a map");
-            robot.camera_presets[name] =
-                parse_preset(yaml::Fields(path, entry.second, "camera preset '" + name + "'"));
+            if (!entry.second.IsMap())
+                presets->fail_at(entry.second, "preset '" + name + "' must be a map");
+            robot.camera_presets[name] = parse_preset(
+                yaml::Fields(path, entry.second, "camera preset '" + name + "'"));
         }
     }
     robot.base_from_chassis_camera =
@@ -139,8 +141,9 @@ Robot load_robot(const std::string& path) {
         for (int j = 0; j < 6; ++j) {
             const auto [lower, upper] = robot.arm.joint_limits[j];
             if (posture.q[j] < lower || posture.q[j] > upper) {
-                item.fail("posture '" + posture.name + "': joint " + std::to_string(j + 1) +
-                          " = " + std::to_string(posture.q[j]) + " is outside its limits");
+                item.fail("posture '" + posture.name + "': joint " +
+                          std::to_string(j + 1) + " = " + std::to_string(posture.q[j]) +
+                          " is outside its limits");
             }
         }
         robot.postures.push_back(posture);

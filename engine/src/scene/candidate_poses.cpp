@@ -24,7 +24,8 @@ bool in_room(const Eigen::Vector2d& p, const std::array<double, 4>& room) {
 }  // namespace
 
 Eigen::Vector2d CandidateSet::start() const {
-    if (start_position < 0) return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
+    if (start_position < 0)
+        return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
     return positions[start_position];
 }
 
@@ -43,7 +44,8 @@ CandidateSet generate_candidates(const Scene& nominal, const CandidateOptions& o
     if (!(options.spacing > 0.0)) throw std::invalid_argument("spacing must be > 0");
     CandidateSet set;
     if (nominal.elements.empty()) return set;
-    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector2d lo =
+        Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector2d hi = -lo;
     for (const Element& e : nominal.elements) {
         lo = lo.cwiseMin(e.pose.xyz.head<2>());
@@ -57,14 +59,18 @@ CandidateSet generate_candidates(const Scene& nominal, const CandidateOptions& o
     for (const Element& e : nominal.elements) {
         if (blocks_driving(e)) blocking.push_back(&e);
     }
-    const int nx = static_cast<int>(std::floor((hi.x() - lo.x()) / options.spacing + kGridTolerance));
-    const int ny = static_cast<int>(std::floor((hi.y() - lo.y()) / options.spacing + kGridTolerance));
+    const int nx = static_cast<int>(
+        std::floor((hi.x() - lo.x()) / options.spacing + kGridTolerance));
+    const int ny = static_cast<int>(
+        std::floor((hi.y() - lo.y()) / options.spacing + kGridTolerance));
     for (int i = 0; i <= nx; ++i) {
         for (int j = 0; j <= ny; ++j) {
-            const Eigen::Vector2d p(lo.x() + i * options.spacing, lo.y() + j * options.spacing);
-            const bool blocked = std::any_of(blocking.begin(), blocking.end(), [&](const Element* e) {
-                return is_in_inflated_footprint(*e, p, options.inflation);
-            });
+            const Eigen::Vector2d p(lo.x() + i * options.spacing,
+                                    lo.y() + j * options.spacing);
+            const bool blocked =
+                std::any_of(blocking.begin(), blocking.end(), [&](const Element* e) {
+                    return is_in_inflated_footprint(*e, p, options.inflation);
+                });
             if (blocked) continue;
             if (options.room && !in_room(p, *options.room)) continue;
             set.positions.push_back(p);

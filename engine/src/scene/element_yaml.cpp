@@ -43,7 +43,8 @@ Geometry parse_geometry(const yaml::Fields& fields) {
 Element parse_element(const yaml::Fields& fields) {
     Element element;
     element.id = fields.string("id");
-    const yaml::Fields located(fields.file(), fields.node(), "element '" + element.id + "'");
+    const yaml::Fields located(fields.file(), fields.node(),
+                               "element '" + element.id + "'");
     element.line = located.line();
     element.ifc_class = located.string_or("ifc_class", "");
     element.name = located.string_or("name", "");

@@ -16,7 +16,8 @@ SceneSource parse_source(const yaml::Fields& fields) {
     source.units = fields.string_or("units", "metre");
     source.geometry_approximation = fields.string_or("geometry_approximation", "");
     source.origin_offset = fields.vector3_or("origin_offset", Eigen::Vector3d::Zero());
-    source.skipped_degenerate_products = fields.integer_or("skipped_degenerate_products", 0);
+    source.skipped_degenerate_products =
+        fields.integer_or("skipped_degenerate_products", 0);
     source.notes = fields.string_or("notes", fields.string_or("fitout_note", ""));
     if (const auto room = fields.optional_map("room")) {
         SceneRoom r;
@@ -43,7 +44,8 @@ Scene load_manifest(const std::string& path) {
                      "unknown schema_version " + std::to_string(scene.schema_version) +
                          " (this deltaseek reads version 1)");
     }
-    if (const auto source = root.optional_map("source")) scene.source = parse_source(*source);
+    if (const auto source = root.optional_map("source"))
+        scene.source = parse_source(*source);
     if (const auto world = root.optional_map("world")) {
         scene.world_name = world->string_or("name", "");
         scene.frame_id = world->string_or("frame_id", "world");

@@ -38,10 +38,10 @@ Change parse_change(const yaml::Fields& item, const Scene& nominal) {
     }
     change.target = fields.string("target");
     if (nominal.find(change.target) == nullptr) {
-        fields.fail_at(fields.required("target"),
-                       "target '" + change.target + "' is not an element of " +
-                           (nominal.path.empty() ? std::string("the nominal scene")
-                                                 : nominal.path));
+        fields.fail_at(
+            fields.required("target"),
+            "target '" + change.target + "' is not an element of " +
+                (nominal.path.empty() ? std::string("the nominal scene") : nominal.path));
     }
     switch (change.type) {
         case ChangeType::kDisplaced:
@@ -87,7 +87,8 @@ Scenario load_scenario(const std::string& path, const Scene& nominal) {
         if (!change_ids.emplace(change.id, change.line).second) {
             item.fail("duplicate change id '" + change.id + "'");
         }
-        if (const auto [it, inserted] = change_on_element.emplace(change.target, change.id);
+        if (const auto [it, inserted] =
+                change_on_element.emplace(change.target, change.id);
             !inserted) {
             item.fail("change '" + change.id + "': element '" + change.target +
                       "' already has change '" + it->second +

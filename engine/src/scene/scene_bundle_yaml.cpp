@@ -13,7 +13,8 @@ namespace fs = std::filesystem;
 Eigen::Vector2d scene_centre(const Scene& scene) {
     Eigen::Vector2d sum = Eigen::Vector2d::Zero();
     for (const Element& e : scene.elements) sum += e.pose.xyz.head<2>();
-    return scene.elements.empty() ? sum : sum / static_cast<double>(scene.elements.size());
+    return scene.elements.empty() ? sum
+                                  : sum / static_cast<double>(scene.elements.size());
 }
 
 }  // namespace
@@ -55,8 +56,8 @@ SceneBundle load_scene_folder(const std::string& dir) {
     const auto relative = [&](const std::string& key) {
         return (fs::path(dir) / root.string(key)).lexically_normal().string();
     };
-    SceneBundle bundle =
-        load_scene_files(relative("manifest"), root.has("scenario") ? relative("scenario") : "");
+    SceneBundle bundle = load_scene_files(
+        relative("manifest"), root.has("scenario") ? relative("scenario") : "");
     bundle.name = root.string_or("name", fs::path(dir).filename().string());
     if (root.has("robot")) bundle.robot_path = relative("robot");
     if (const auto study = root.optional_map("study")) {
@@ -65,7 +66,8 @@ SceneBundle load_scene_folder(const std::string& dir) {
             if (room[0] >= room[2] || room[1] >= room[3]) {
                 study->fail_at(study->required("room"), "room needs x0 < x1 and y0 < y1");
             }
-            bundle.defaults.room = std::array<double, 4>{room[0], room[1], room[2], room[3]};
+            bundle.defaults.room =
+                std::array<double, 4>{room[0], room[1], room[2], room[3]};
         }
         if (study->has("start")) bundle.defaults.start = study->numbers("start", 2);
         if (study->has("budget")) bundle.defaults.budget = study->positive("budget");

@@ -3,7 +3,8 @@
 
 namespace deltaseek {
 
-FileSet study_files(const StudyResult& study, const SceneBundle& bundle, const Robot& robot) {
+FileSet study_files(const StudyResult& study, const SceneBundle& bundle,
+                    const Robot& robot) {
     FileSet files;
     files.emplace_back("study.json", study_json(study, bundle, robot));
     files.emplace_back("study.csv", study_csv(study, bundle, robot));

@@ -13,8 +13,8 @@ namespace {
 
 // Independent check of the closed form: world z of points spread along the four
 // edges of the far-plane rectangle, using the full camera rotation.
-double numeric_reach(const Eigen::Isometry3d& world_from_camera, const CameraIntrinsics& camera,
-                     int samples_per_edge) {
+double numeric_reach(const Eigen::Isometry3d& world_from_camera,
+                     const CameraIntrinsics& camera, int samples_per_edge) {
     const double far = camera.far;
     const double y_max = far * camera.tan_half_hfov();
     const double z_max = far * camera.tan_half_vfov();
@@ -32,7 +32,8 @@ double numeric_reach(const Eigen::Isometry3d& world_from_camera, const CameraInt
     return best;
 }
 
-CameraEnvelope envelope_of(const std::string& name, const Eigen::Isometry3d& world_from_camera,
+CameraEnvelope envelope_of(const std::string& name,
+                           const Eigen::Isometry3d& world_from_camera,
                            const CameraIntrinsics& camera, int samples_per_edge) {
     const Eigen::Matrix3d& r = world_from_camera.linear();
     CameraEnvelope e;
@@ -63,19 +64,22 @@ EnvelopeReport vertical_envelope(const Robot& robot, const CameraIntrinsics& cam
     EnvelopeReport report;
     report.far = camera.far;
     const BasePose origin;  // yaw-free: any base pose gives the same heights
-    report.chassis = envelope_of("chassis", world_from_camera(origin, robot, Sensor::kChassis, -1),
-                                 camera, samples_per_edge);
+    report.chassis =
+        envelope_of("chassis", world_from_camera(origin, robot, Sensor::kChassis, -1),
+                    camera, samples_per_edge);
     double highest_camera = report.chassis.height;
     for (int k = 0; k < static_cast<int>(robot.postures.size()); ++k) {
-        report.wrist.push_back(envelope_of(robot.postures[k].name,
-                                           world_from_camera(origin, robot, Sensor::kWrist, k),
-                                           camera, samples_per_edge));
+        report.wrist.push_back(envelope_of(
+            robot.postures[k].name, world_from_camera(origin, robot, Sensor::kWrist, k),
+            camera, samples_per_edge));
         report.wrist_reach = std::max(report.wrist_reach, report.wrist.back().reach);
         highest_camera = std::max(highest_camera, report.wrist.back().height);
     }
-    report.numeric_max_error = std::abs(report.chassis.reach - report.chassis.numeric_reach);
+    report.numeric_max_error =
+        std::abs(report.chassis.reach - report.chassis.numeric_reach);
     for (const CameraEnvelope& e : report.wrist) {
-        report.numeric_max_error = std::max(report.numeric_max_error, std::abs(e.reach - e.numeric_reach));
+        report.numeric_max_error =
+            std::max(report.numeric_max_error, std::abs(e.reach - e.numeric_reach));
     }
     if (nominal != nullptr) {
         for (const Element& e : nominal->elements) {
@@ -88,10 +92,12 @@ EnvelopeReport vertical_envelope(const Robot& robot, const CameraIntrinsics& cam
     if (scenario != nullptr && nominal != nullptr) {
         for (const Change& change : scenario->changes) {
             if (change.observability_class != "height") continue;
-            const Element* element = change.element ? &*change.element : nominal->find(change.target);
+            const Element* element =
+                change.element ? &*change.element : nominal->find(change.target);
             if (element == nullptr) continue;
             const double bottom = vertical_extent(*element).bottom;
-            report.height_changes.push_back({change.id, bottom, bottom - report.chassis.reach});
+            report.height_changes.push_back(
+                {change.id, bottom, bottom - report.chassis.reach});
         }
     }
     return report;

@@ -33,7 +33,8 @@ std::vector<ChangeEvidence> change_evidence(const SceneBundle& bundle,
         if (change.type != ChangeType::kMissing) {
             e.targets.push_back(actual.element_samples(actual_index.at(change.target)));
         }
-        if (change.type == ChangeType::kMissing || change.type == ChangeType::kDisplaced) {
+        if (change.type == ChangeType::kMissing ||
+            change.type == ChangeType::kDisplaced) {
             e.targets.push_back(vacated_samples(bundle.nominal, change.target, actual));
         }
         evidence.push_back(std::move(e));
@@ -50,7 +51,8 @@ Eigen::MatrixXd evidence_visibility(const std::vector<ChangeEvidence>& evidence,
     for (const ChangeEvidence& e : evidence) {
         targets.insert(targets.end(), e.targets.begin(), e.targets.end());
     }
-    const kernels::CountMatrix counts = actual.visible_samples(targets, cameras, camera, stats);
+    const kernels::CountMatrix counts =
+        actual.visible_samples(targets, cameras, camera, stats);
     Eigen::MatrixXd visibility = Eigen::MatrixXd::Zero(evidence.size(), cameras.size());
     int row = 0;
     for (int c = 0; c < static_cast<int>(evidence.size()); ++c) {
@@ -75,10 +77,11 @@ Capability sweep_capability(const SceneBundle& bundle, const Robot& robot,
                                                   : wrist_poses(candidates, robot);
     std::vector<Eigen::Isometry3d> cameras;
     cameras.reserve(capability.poses.size());
-    for (const SensorPose& pose : capability.poses) cameras.push_back(pose.world_from_camera);
+    for (const SensorPose& pose : capability.poses)
+        cameras.push_back(pose.world_from_camera);
     const std::vector<ChangeEvidence> evidence = change_evidence(bundle, actual);
-    capability.visibility = evidence_visibility(evidence, actual, cameras,
-                                                camera_model(intrinsics), &capability.stats);
+    capability.visibility = evidence_visibility(
+        evidence, actual, cameras, camera_model(intrinsics), &capability.stats);
     for (int c = 0; c < capability.visibility.rows(); ++c) {
         int admissible = 0;
         double best = 0.0;
