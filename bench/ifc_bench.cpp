@@ -1,15 +1,18 @@
-// IFC import + clip of the reference building: the whole storey and Hall B, as
-// boxes and as meshes. Peak memory is getrusage's ru_maxrss, the process's high
-// water mark so far: the benchmarks are registered smallest first, so each figure
-// bounds that case from above.
+// IFC import + clip + BVH build of the reference building: the whole storey and
+// Hall B, as boxes and as meshes. The BVH is the study's: a VisibilityEngine over
+// the imported scene (Embree, one thread), meshes taken from memory. Peak memory is
+// getrusage's ru_maxrss, the process's high water mark so far: the benchmarks are
+// registered smallest first, so each figure bounds that case from above.
 #include <sys/resource.h>
 
 #include <filesystem>
+#include <map>
 #include <string>
 
 #include <benchmark/benchmark.h>
 
 #include "deltaseek/ifc_import.h"
+#include "deltaseek/visibility.h"
 #include "scene/ifc_step_scan.h"
 
 namespace deltaseek {
@@ -61,8 +64,14 @@ class IfcImport : public benchmark::Fixture {
         for (auto _ : state) {
             IfcImportResult result = import_ifc(path_, options_);
             triangles = 0;
-            for (const TriangleMesh& m : result.meshes) triangles += m.triangles.size();
-            benchmark::DoNotOptimize(result);
+            std::map<std::string, TriangleMesh> files;
+            for (std::size_t i = 0; i < result.meshes.size(); ++i) {
+                triangles += result.meshes[i].triangles.size();
+                files.emplace(result.scene.elements[i].geometry.mesh_file,
+                              std::move(result.meshes[i]));
+            }
+            const VisibilityEngine engine(result.scene, std::move(files));
+            benchmark::DoNotOptimize(engine.element_count());
         }
         state.SetItemsProcessed(state.iterations() * static_cast<long>(elements_));
         state.counters["elements"] = static_cast<double>(elements_);

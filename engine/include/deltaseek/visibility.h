@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -64,6 +65,11 @@ struct VisibilityOptions {
 class VisibilityEngine {
   public:
     VisibilityEngine(const Scene& scene, VisibilityOptions options = {});
+    // The same, with mesh files already in memory, keyed by Geometry::mesh_file as the
+    // scene spells it (an import_ifc result before it is written, say): those are not
+    // read from disk.
+    VisibilityEngine(const Scene& scene, std::map<std::string, TriangleMesh> mesh_files,
+                     VisibilityOptions options = {});
     ~VisibilityEngine();
     VisibilityEngine(VisibilityEngine&&) noexcept;
     VisibilityEngine& operator=(VisibilityEngine&&) noexcept;

@@ -56,7 +56,16 @@ kernels::TriangleMesh kernel_mesh(const TriangleMesh& mesh) {
 }  // namespace
 
 VisibilityEngine::VisibilityEngine(const Scene& scene, VisibilityOptions options)
+    : VisibilityEngine(scene, {}, options) {}
+
+VisibilityEngine::VisibilityEngine(const Scene& scene,
+                                   std::map<std::string, TriangleMesh> mesh_files,
+                                   VisibilityOptions options)
     : impl_(std::make_unique<Impl>()) {
+    for (auto& [path, mesh] : mesh_files) {
+        impl_->files_by_path.emplace(
+            path, std::make_unique<const TriangleMesh>(std::move(mesh)));
+    }
     impl_->elements = scene.elements;
     const int n = static_cast<int>(scene.elements.size());
     impl_->geometry_ids.assign(n, -1);
