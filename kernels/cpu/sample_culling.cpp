@@ -150,17 +150,10 @@ __attribute__((target("avx"))) std::int32_t cull_group_avx(
             n += (mask >> lane) & 1;
         }
     }
-    for (; i < group.end; ++i) {
-        const bool pass = sample_passes(f, px[i], py[i], pz[i], group.normal.x(),
-                                        group.normal.y(), group.normal.z());
-        out.x[n] = px[i];
-        out.y[n] = py[i];
-        out.z[n] = pz[i];
-        out.target[n] = target;
-        out.excluded[n] = excluded;
-        n += pass ? 1 : 0;
-    }
-    return n;
+    // The last 0 to 3 samples, one at a time.
+    SampleGroup tail = group;
+    tail.begin = i;
+    return cull_group_scalar(f, prepared, tail, target, excluded, out, n);
 }
 #endif
 

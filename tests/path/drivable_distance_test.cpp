@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "deltaseek/manifest.h"
+#include "relaxed_field.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -201,34 +202,10 @@ TEST(DrivableDistance, UnreachableIsNullopt) {
     EXPECT_THROW(distance.field({0, 5}), std::invalid_argument);
 }
 
+using test_support::relaxed_field;
+
 // Independent check: Bellman-Ford style relaxation to a fixed point, plain double
 // sums, on seeded random grids.
-std::vector<double> relaxed_field(const OccupancyGrid& grid, const GridCell& source) {
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> d(grid.cell_count(), inf);
-    d[grid.index(source)] = 0.0;
-    for (bool changed = true; changed;) {
-        changed = false;
-        for (int i = 0; i < grid.cell_count(); ++i) {
-            const GridCell c = grid.cell_at(i);
-            if (grid.is_occupied(c)) continue;
-            for (int dr = -1; dr <= 1; ++dr) {
-                for (int dc = -1; dc <= 1; ++dc) {
-                    const GridCell n{c.row + dr, c.col + dc};
-                    if ((dr == 0 && dc == 0) || grid.is_occupied(n)) continue;
-                    const double step =
-                        grid.resolution() * (dr != 0 && dc != 0 ? kSqrt2 : 1.0);
-                    if (d[grid.index(n)] + step < d[i] - 1e-12) {
-                        d[i] = d[grid.index(n)] + step;
-                        changed = true;
-                    }
-                }
-            }
-        }
-    }
-    return d;
-}
-
 TEST(DrivableDistance, MatchesRelaxationOnRandomGridsAndIsSymmetric) {
     std::mt19937 rng(7);
     std::bernoulli_distribution occupied(0.3);

@@ -9,21 +9,13 @@
 
 #include "deltaseek/footprint.h"
 #include "deltaseek/manifest.h"
+#include "test_elements.h"
 #include "test_paths.h"
 
 namespace deltaseek {
 namespace {
 
-Element box(const std::string& id, Eigen::Vector3d centre, Eigen::Vector3d size,
-            double yaw = 0.0) {
-    Element e;
-    e.id = id;
-    e.pose.xyz = centre;
-    e.pose.rpy = {0.0, 0.0, yaw};
-    e.geometry.type = GeometryType::kBox;
-    e.geometry.size = size;
-    return e;
-}
+using test::box_element;
 
 std::string hall_b_manifest() { return test::hall_b_dir() + "/nominal.yaml"; }
 
@@ -31,7 +23,7 @@ TEST(OccupancyGrid, SingleBoxByHand) {
     // A 1 m cube at the origin, inflation 0.5, margin 1.5, 0.5 m cells: the grid spans
     // [-2, 2] (9 x 9 cells) and the occupied centres are |x|, |y| <= 1.0: 5 x 5.
     Scene scene;
-    scene.elements.push_back(box("cube", {0.0, 0.0, 0.5}, {1.0, 1.0, 1.0}));
+    scene.elements.push_back(box_element("cube", {0.0, 0.0, 0.5}, {1.0, 1.0, 1.0}));
     const OccupancyGrid grid(scene, {.resolution = 0.5, .margin = 1.5, .inflation = 0.5});
     EXPECT_EQ(grid.rows(), 9);
     EXPECT_EQ(grid.cols(), 9);
@@ -48,7 +40,7 @@ TEST(OccupancyGrid, SingleBoxByHand) {
 TEST(OccupancyGrid, DefaultCellCountUsesCeilPlusOne) {
     // Span 4.0 m at 0.06: ceil(66.67) + 1 = 68 cells.
     Scene scene;
-    scene.elements.push_back(box("cube", {0.0, 0.0, 0.5}, {1.0, 1.0, 1.0}));
+    scene.elements.push_back(box_element("cube", {0.0, 0.0, 0.5}, {1.0, 1.0, 1.0}));
     const OccupancyGrid grid(scene);
     EXPECT_EQ(grid.cols(), 68);
     EXPECT_EQ(grid.rows(), 68);
@@ -60,8 +52,8 @@ TEST(OccupancyGrid, NonBlockingElementsWidenTheGridButStayFree) {
     // A slab (top 0.1 m) and an overhead duct (bottom 2.0 m) do not block, but the
     // bounds run over all elements.
     Scene scene;
-    scene.elements.push_back(box("slab", {0.0, 0.0, 0.05}, {4.0, 1.0, 0.1}));
-    scene.elements.push_back(box("duct", {0.0, 3.0, 2.5}, {1.0, 1.0, 1.0}));
+    scene.elements.push_back(box_element("slab", {0.0, 0.0, 0.05}, {4.0, 1.0, 0.1}));
+    scene.elements.push_back(box_element("duct", {0.0, 3.0, 2.5}, {1.0, 1.0, 1.0}));
     const OccupancyGrid grid(scene, {.resolution = 0.5, .margin = 1.0, .inflation = 0.6});
     EXPECT_DOUBLE_EQ(grid.origin().x(), -3.0);
     EXPECT_DOUBLE_EQ(grid.origin().y(), -1.5);
@@ -73,7 +65,8 @@ TEST(OccupancyGrid, NonBlockingElementsWidenTheGridButStayFree) {
 TEST(OccupancyGrid, RotatedElementUsesItsYawRectangle) {
     // 2 x 0.4 box turned by 90 degrees: floor AABB 0.4 x 2; no inflation.
     Scene scene;
-    scene.elements.push_back(box("beam", {0.0, 0.0, 0.5}, {2.0, 0.4, 1.0}, M_PI / 2));
+    scene.elements.push_back(
+        box_element("beam", {0.0, 0.0, 0.5}, {2.0, 0.4, 1.0}, M_PI / 2));
     const OccupancyGrid grid(scene, {.resolution = 0.1, .margin = 0.0, .inflation = 0.0});
     EXPECT_NEAR(grid.origin().x(), -0.2, 1e-12);
     EXPECT_NEAR(grid.origin().y(), -1.0, 1e-12);
@@ -100,7 +93,7 @@ TEST(OccupancyGrid, NearestCellRoundsAndOutsideIsOccupied) {
 TEST(OccupancyGrid, BadInputThrows) {
     EXPECT_THROW(OccupancyGrid(Scene{}), std::invalid_argument);
     Scene scene;
-    scene.elements.push_back(box("cube", {0.0, 0.0, 0.5}, {1.0, 1.0, 1.0}));
+    scene.elements.push_back(box_element("cube", {0.0, 0.0, 0.5}, {1.0, 1.0, 1.0}));
     EXPECT_THROW(OccupancyGrid(scene, {.resolution = 0.0}), std::invalid_argument);
     try {
         OccupancyGrid::from_cells({0.0, 0.0}, 0.1, 2, 3, std::vector<std::uint8_t>(5, 0));
@@ -122,9 +115,9 @@ TEST(OccupancyGrid, MatchesBruteForceOnRandomScenes) {
     for (int trial = 0; trial < 20; ++trial) {
         Scene scene;
         for (int k = 0; k < 6; ++k) {
-            Element e =
-                box("e" + std::to_string(k), {position(rng), position(rng), height(rng)},
-                    {extent(rng), extent(rng), extent(rng)}, angle(rng));
+            Element e = box_element("e" + std::to_string(k),
+                                    {position(rng), position(rng), height(rng)},
+                                    {extent(rng), extent(rng), extent(rng)}, angle(rng));
             e.pose.rpy.x() = 0.3 * angle(rng);  // tilted boxes too
             scene.elements.push_back(e);
         }

@@ -13,6 +13,7 @@
 
 #include "deltaseek/candidate_poses.h"
 #include "deltaseek/manifest.h"
+#include "relaxed_field.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -107,35 +108,11 @@ TEST(PathStatistics, LeavesOutUnreachableAndCoincidentPairs) {
     EXPECT_EQ(none.max_pair_first, -1);
 }
 
+using test_support::relaxed_field;
+
 // Brute force: every pair's grid distance by relaxation to a fixed point over plain
 // double sums (no Dijkstra, no cache), on random grids with walls, snapped points,
 // unreachable pockets and coincident positions; any thread count gives the same.
-std::vector<double> relaxed_field(const OccupancyGrid& grid, const GridCell& source) {
-    const double inf = std::numeric_limits<double>::infinity();
-    std::vector<double> d(grid.cell_count(), inf);
-    d[grid.index(source)] = 0.0;
-    for (bool changed = true; changed;) {
-        changed = false;
-        for (int i = 0; i < grid.cell_count(); ++i) {
-            const GridCell c = grid.cell_at(i);
-            if (grid.is_occupied(c)) continue;
-            for (int dr = -1; dr <= 1; ++dr) {
-                for (int dc = -1; dc <= 1; ++dc) {
-                    const GridCell n{c.row + dr, c.col + dc};
-                    if ((dr == 0 && dc == 0) || grid.is_occupied(n)) continue;
-                    const double step =
-                        grid.resolution() * (dr != 0 && dc != 0 ? kSqrt2 : 1.0);
-                    if (d[grid.index(n)] + step < d[i] - 1e-12) {
-                        d[i] = d[grid.index(n)] + step;
-                        changed = true;
-                    }
-                }
-            }
-        }
-    }
-    return d;
-}
-
 TEST(PathStatistics, MatchesBruteForceAtAnyThreadCount) {
     std::mt19937 rng(23);
     for (int trial = 0; trial < 4; ++trial) {

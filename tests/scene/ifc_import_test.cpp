@@ -221,6 +221,20 @@ TEST(IfcImport, OverlayAddsElements) {
         EXPECT_EQ(e.line(), 2);
         EXPECT_NE(std::string(e.what()).find("has the id of"), std::string::npos);
     }
+
+    // The manifest is written elsewhere, so an overlay mesh's file would not follow.
+    options.overlay = test::write_temp_file(
+        "ifc/mesh_overlay.yaml",
+        "elements:\n- id: tank\n  pose: {xyz: [0, 0, 0]}\n"
+        "  geometry: {type: mesh, file: tank.ply, size: [1, 1, 1]}\n");
+    try {
+        import_ifc(fixture("wall_opening.ifc"), options);
+        FAIL() << "expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), options.overlay);
+        EXPECT_EQ(e.line(), 2);
+        EXPECT_NE(std::string(e.what()).find("is a mesh"), std::string::npos) << e.what();
+    }
 }
 
 void expect_input_error(const std::string& path, const std::string& words,

@@ -1,6 +1,7 @@
 #include "deltaseek/manifest.h"
 
 #include <filesystem>
+#include <ostream>
 
 #include <gtest/gtest.h>
 
@@ -63,6 +64,9 @@ struct BadManifest {
     int line;
     const char* says;
 };
+
+// gtest names the case by its name (the test list shows it), not by its bytes.
+void PrintTo(const BadManifest& c, std::ostream* os) { *os << c.name; }
 
 class ManifestBadInput : public ::testing::TestWithParam<BadManifest> {};
 

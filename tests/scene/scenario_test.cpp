@@ -1,6 +1,7 @@
 #include "deltaseek/scenario.h"
 
 #include <filesystem>
+#include <ostream>
 
 #include <gtest/gtest.h>
 
@@ -66,6 +67,26 @@ deviations:
     EXPECT_EQ(nominal().find("wall")->pose.xyz, Eigen::Vector3d(0, 0, 1));
 }
 
+// A scenario may live in another folder than the manifest: an unexpected mesh
+// element's file is found beside the scenario, as a manifest's is beside the manifest.
+TEST(Scenario, UnexpectedMeshFileIsRelativeToTheScenario) {
+    const std::string path = test::write_temp_file("changes_elsewhere/mesh.yaml",
+                                                   R"(scenario: {id: mesh}
+deviations:
+  - id: m1
+    type: unexpected
+    element:
+      id: tank
+      pose: {xyz: [3, -3, 0.5]}
+      geometry: {type: mesh, file: meshes/tank.ply, size: [1, 1, 1]}
+)");
+    const Scenario scenario = load_scenario(path, nominal());
+    ASSERT_EQ(scenario.changes.size(), 1u);
+    ASSERT_TRUE(scenario.changes[0].element.has_value());
+    EXPECT_EQ(std::filesystem::path(scenario.changes[0].element->geometry.mesh_file),
+              std::filesystem::path(path).parent_path() / "meshes/tank.ply");
+}
+
 TEST(Scenario, HallBHasEightChangesAndTwentyOneActualElements) {
     const Scene hall_b = load_manifest(test::hall_b_dir() + "/nominal.yaml");
     const Scenario scenario = load_scenario(test::hall_b_dir() + "/changes.yaml", hall_b);
@@ -94,6 +115,9 @@ struct BadScenario {
     int line;
     const char* says;
 };
+
+// gtest names the case by its name (the test list shows it), not by its bytes.
+void PrintTo(const BadScenario& c, std::ostream* os) { *os << c.name; }
 
 class ScenarioBadInput : public ::testing::TestWithParam<BadScenario> {};
 

@@ -10,18 +10,15 @@
 #include "deltaseek/scenario.h"
 #include "deltaseek/scene_bundle.h"
 #include "deltaseek/study.h"
+#include "test_elements.h"
 
 namespace deltaseek::test {
 
 inline Element box_element(const std::string& id, const std::string& ifc_class,
                            Eigen::Vector3d xyz, double yaw, Eigen::Vector3d size) {
-    Element e;
-    e.id = id;
+    Element e = box_element(id, xyz, size, yaw);
     e.ifc_class = ifc_class;
     e.name = id;
-    e.pose.xyz = xyz;
-    e.pose.rpy = {0.0, 0.0, yaw};
-    e.geometry.size = size;
     return e;
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "deltaseek/manifest.h"
+#include "test_elements.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -34,14 +35,6 @@ Scene imported(const std::string& ifc, const std::string& name, const std::strin
     return load_manifest((out / "nominal.yaml").string());
 }
 
-Element box_element(const std::string& id, const Eigen::Vector3d& centre, double side) {
-    Element e;
-    e.id = id;
-    e.pose.xyz = centre;
-    e.geometry.size = Eigen::Vector3d::Constant(side);
-    return e;
-}
-
 // The fixture's 4 x 0.2 x 2.5 m wall (x 1 to 5, y 2 to 2.2) has a 1 x 2.1 m door
 // opening at x 2.5 to 3.5. A camera at (3, -1, 1) looking +y sees the nine front
 // samples of a 0.4 m box 1 m behind the wall through the opening in mesh mode; the obb
@@ -54,8 +47,10 @@ TEST(MeshScene, ImportedDoorOpeningIsSeeThrough) {
     ASSERT_EQ(mesh.elements[0].geometry.type, GeometryType::kMesh);
     ASSERT_EQ(obb.elements[0].geometry.type, GeometryType::kBox);
     for (Scene* scene : {&mesh, &obb}) {
-        scene->elements.push_back(box_element("behind_door", {3.0, 3.2, 1.0}, 0.4));
-        scene->elements.push_back(box_element("behind_wall", {1.8, 3.2, 1.0}, 0.4));
+        scene->elements.push_back(test::box_element("behind_door", {3.0, 3.2, 1.0},
+                                                    Eigen::Vector3d::Constant(0.4)));
+        scene->elements.push_back(test::box_element("behind_wall", {1.8, 3.2, 1.0},
+                                                    Eigen::Vector3d::Constant(0.4)));
     }
     const std::vector<Eigen::Isometry3d> camera = {
         isometry_from_pose(Pose{{3.0, -1.0, 1.0}, {0.0, 0.0, M_PI / 2}})};

@@ -10,10 +10,13 @@
 #include "deltaseek/capability.h"
 #include "deltaseek/error.h"
 #include "deltaseek/scenario.h"
+#include "test_elements.h"
 #include "test_paths.h"
 
 namespace deltaseek {
 namespace {
+
+using test::box_element;
 
 // A box's 8 corners (bit 0/1/2 = +x/+y/+z half) and 12 triangles, counter-clockwise
 // seen from outside.
@@ -36,17 +39,6 @@ void append(TriangleMesh* to, const TriangleMesh& from) {
     for (const Eigen::Vector3i& t : from.triangles) {
         to->triangles.push_back(t + Eigen::Vector3i::Constant(base));
     }
-}
-
-Element box_element(const std::string& id, const Eigen::Vector3d& centre,
-                    const Eigen::Vector3d& size, double yaw = 0.0) {
-    Element e;
-    e.id = id;
-    e.pose.xyz = centre;
-    e.pose.rpy = {0.0, 0.0, yaw};
-    e.geometry.type = GeometryType::kBox;
-    e.geometry.size = size;
-    return e;
 }
 
 // The same element as a mesh: its box's triangles (or `mesh`), written to a PLY file.

@@ -67,12 +67,8 @@ void setup(CLI::App& app) {
         ->add_option("--far", options->far,
                      "Axial depth cutoff, metres (default: the robot's, 5.0)")
         ->check(CLI::PositiveNumber);
-    command
-        ->add_option("--camera", options->camera,
-                     "Camera preset: paper (default) or d455")
-        ->capture_default_str();
-    command->add_option("--out", options->scene.out,
-                        "Write the output to FILE instead of stdout");
+    add_camera_option(*command, options->camera);
+    add_out_file_option(*command, options->scene.out);
     command->callback([options] { run(*options); });
 }
 

@@ -60,8 +60,7 @@ void setup(CLI::App& app) {
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     add_threads_option(*command, options->threads);
-    command->add_option("--out", options->scene.out,
-                        "Write the output to FILE instead of stdout");
+    add_out_file_option(*command, options->scene.out);
     command->callback([options] { run(*options); });
 }
 

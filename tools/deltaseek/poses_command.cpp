@@ -46,8 +46,7 @@ void setup(CLI::App& app) {
     add_scene_options(*command, *options);
     add_candidate_options(*command, *options);
     add_output_options(*command, *options);
-    command->add_option("--out", options->out,
-                        "Write the output to FILE instead of stdout");
+    add_out_file_option(*command, options->out);
     command->callback([options] { run(*options); });
 }
 

@@ -90,6 +90,32 @@ int thread_count(int requested) {
                : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
+void add_camera_option(CLI::App& command, std::string& camera) {
+    // The presets are the robot file's (camera_presets), so they are checked when it
+    // is read, not here.
+    command
+        .add_option("--camera", camera,
+                    "Camera preset: paper (default) or one of the robot file's "
+                    "camera_presets (the shipped robot has d455)")
+        ->capture_default_str();
+}
+
+void add_backend_option(CLI::App& command, std::string& backend) {
+    command
+        .add_option("--backend", backend,
+                    "Ray tracer: embree (BVH, default) or scalar (exact brute force)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"embree", "scalar"}));
+}
+
+kernels::Backend backend_named(const std::string& backend) {
+    return backend == "scalar" ? kernels::Backend::kScalar : kernels::Backend::kEmbree;
+}
+
+void add_out_file_option(CLI::App& command, std::string& out) {
+    command.add_option("--out", out, "Write the output to FILE instead of stdout");
+}
+
 void emit(const SceneOptions& options, const std::string& text) {
     if (options.out.empty()) {
         std::cout << text;

@@ -30,6 +30,12 @@ void add_threads_option(CLI::App& command, int& threads);
 // The thread count to run with: `requested` when positive, else every core.
 int thread_count(int requested);
 
+// --camera NAME (camera_preset), --backend embree|scalar, --out FILE.
+void add_camera_option(CLI::App& command, std::string& camera);
+void add_backend_option(CLI::App& command, std::string& backend);
+kernels::Backend backend_named(const std::string& backend);
+void add_out_file_option(CLI::App& command, std::string& out);
+
 struct Inputs {
     SceneBundle scene;
     Robot robot;

@@ -40,9 +40,7 @@ void run(const StudyCommandOptions& options) {
             : options.config == "wrist" ? Configuration::kWrist
                                         : Configuration::kBoth};
     }
-    study_options.visibility.backend = options.backend == "scalar"
-                                           ? kernels::Backend::kScalar
-                                           : kernels::Backend::kEmbree;
+    study_options.visibility.backend = backend_named(options.backend);
     study_options.visibility.threads = thread_count(options.threads);
     study_options.camera = camera_preset(inputs.robot, options.camera);
     if (!options.quiet) {
@@ -101,13 +99,8 @@ void setup(CLI::App& app) {
                      "candidate position")
         ->expected(2);
     add_threads_option(*command, options->threads);
-    command->add_option("--backend", options->backend, "Ray tracer: embree or scalar")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"embree", "scalar"}));
-    command
-        ->add_option("--camera", options->camera,
-                     "Camera preset: paper (default) or d455")
-        ->capture_default_str();
+    add_backend_option(*command, options->backend);
+    add_camera_option(*command, options->camera);
     command->add_flag("--quiet", options->quiet, "No progress on stderr");
     command->callback([options] { run(*options); });
 }

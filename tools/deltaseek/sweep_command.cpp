@@ -45,8 +45,7 @@ void run(const SweepOptions& options) {
         inputs.scene.nominal, candidate_options(options.scene, inputs));
     const CameraIntrinsics camera = camera_preset(inputs.robot, options.camera);
     VisibilityOptions visibility;
-    visibility.backend = options.backend == "scalar" ? kernels::Backend::kScalar
-                                                     : kernels::Backend::kEmbree;
+    visibility.backend = backend_named(options.backend);
     visibility.threads = thread_count(options.threads);
 
     const auto start = std::chrono::steady_clock::now();
@@ -87,20 +86,12 @@ void setup(CLI::App& app) {
     command->add_option("--sensor", options->sensor, "Embodiment: chassis, wrist or both")
         ->capture_default_str()
         ->check(CLI::IsMember({"chassis", "wrist", "both"}));
-    command
-        ->add_option("--backend", options->backend,
-                     "Ray tracer: embree (BVH, default) or scalar (exact brute force)")
-        ->capture_default_str()
-        ->check(CLI::IsMember({"embree", "scalar"}));
+    add_backend_option(*command, options->backend);
     add_threads_option(*command, options->threads);
     command->add_option("--matrix", options->matrix,
                         "Also write the pose x change V matrix to FILE (CSV)");
-    command
-        ->add_option("--camera", options->camera,
-                     "Camera preset: paper (default) or d455")
-        ->capture_default_str();
-    command->add_option("--out", options->scene.out,
-                        "Write the output to FILE instead of stdout");
+    add_camera_option(*command, options->camera);
+    add_out_file_option(*command, options->scene.out);
     command->callback([options] { run(*options); });
 }
 

@@ -38,6 +38,17 @@ int Fields::line_of(const YAML::Node& node) {
     return line >= 0 ? line + 1 : 0;
 }
 
+int Fields::schema_version(bool required) const {
+    if (!required && !has("schema_version")) return 1;
+    const int version = integer("schema_version");
+    if (version != 1) {
+        fail_at(this->required("schema_version"),
+                "unknown schema_version " + std::to_string(version) +
+                    " (this deltaseek reads version 1)");
+    }
+    return version;
+}
+
 void Fields::fail(const std::string& message) const { fail_at(node_, message); }
 
 void Fields::fail_at(const YAML::Node& node, const std::string& message) const {

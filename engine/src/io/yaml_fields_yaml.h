@@ -52,6 +52,10 @@ class Fields {
     Eigen::Vector3d vector3_or(const std::string& key,
                                const Eigen::Vector3d& fallback) const;
 
+    // The schema_version every deltaseek file carries: version 1, the only one this
+    // deltaseek reads. Absent: a located error when required, else 1.
+    int schema_version(bool required = true) const;
+
     [[noreturn]] void fail(const std::string& message) const;
     [[noreturn]] void fail_at(const YAML::Node& node, const std::string& message) const;
 

@@ -96,12 +96,7 @@ CameraIntrinsics camera_preset(const Robot& robot, const std::string& name) {
 
 Robot load_robot(const std::string& path) {
     const yaml::Fields root(path, yaml::load_file(path), "");
-    if (root.integer("schema_version") != 1) {
-        root.fail_at(root.required("schema_version"),
-                     "unknown schema_version " +
-                         std::to_string(root.integer("schema_version")) +
-                         " (this deltaseek reads version 1)");
-    }
+    root.schema_version();
     Robot robot;
     robot.path = path;
     robot.name = root.string("name");

@@ -1,5 +1,7 @@
 #include "scene/element_yaml.h"
 
+#include <filesystem>
+
 namespace deltaseek {
 namespace {
 
@@ -19,7 +21,10 @@ Geometry parse_geometry(const yaml::Fields& fields) {
         return geometry;
     } else if (type == "mesh") {
         geometry.type = GeometryType::kMesh;
-        geometry.mesh_file = fields.string("file");
+        // Relative to the YAML file that names it, whether manifest or scenario.
+        geometry.mesh_file =
+            (std::filesystem::path(fields.file()).parent_path() / fields.string("file"))
+                .string();
     } else {
         fields.fail_at(fields.required("type"), "unknown geometry type '" + type +
                                                     "' (expected box, cylinder, sphere "

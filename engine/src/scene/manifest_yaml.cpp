@@ -38,19 +38,13 @@ Scene load_manifest(const std::string& path) {
     const yaml::Fields root(path, yaml::load_file(path), "");
     Scene scene;
     scene.path = path;
-    scene.schema_version = root.integer("schema_version");
-    if (scene.schema_version != 1) {
-        root.fail_at(root.required("schema_version"),
-                     "unknown schema_version " + std::to_string(scene.schema_version) +
-                         " (this deltaseek reads version 1)");
-    }
+    scene.schema_version = root.schema_version();
     if (const auto source = root.optional_map("source"))
         scene.source = parse_source(*source);
     if (const auto world = root.optional_map("world")) {
         scene.world_name = world->string_or("name", "");
         scene.frame_id = world->string_or("frame_id", "world");
     }
-    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
     std::unordered_map<std::string, int> first_line;
     for (const yaml::Fields& item : root.list_of_maps("elements")) {
         Element element = parse_element(item);
@@ -58,9 +52,6 @@ Scene load_manifest(const std::string& path) {
             !inserted) {
             item.fail("duplicate element id '" + element.id + "' (first at line " +
                       std::to_string(it->second) + ")");
-        }
-        if (element.geometry.type == GeometryType::kMesh) {
-            element.geometry.mesh_file = (folder / element.geometry.mesh_file).string();
         }
         scene.elements.push_back(std::move(element));
     }

@@ -68,12 +68,7 @@ Change parse_change(const yaml::Fields& item, const Scene& nominal) {
 
 Scenario load_scenario(const std::string& path, const Scene& nominal) {
     const yaml::Fields root(path, yaml::load_file(path), "");
-    if (root.has("schema_version") && root.integer("schema_version") != 1) {
-        root.fail_at(root.required("schema_version"),
-                     "unknown schema_version " +
-                         std::to_string(root.integer("schema_version")) +
-                         " (this deltaseek reads version 1)");
-    }
+    root.schema_version(/*required=*/false);  // optional in a scenario: absent reads as 1
     Scenario scenario;
     scenario.path = path;
     const yaml::Fields header = root.map("scenario");

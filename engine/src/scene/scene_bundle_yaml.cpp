@@ -47,12 +47,7 @@ SceneBundle load_scene_folder(const std::string& dir) {
     if (!fs::is_directory(dir, ec)) throw InputError(dir, "scene folder not found");
     const std::string path = (fs::path(dir) / "scene.yaml").string();
     const yaml::Fields root(path, yaml::load_file(path), "");
-    if (root.integer("schema_version") != 1) {
-        root.fail_at(root.required("schema_version"),
-                     "unknown schema_version " +
-                         std::to_string(root.integer("schema_version")) +
-                         " (this deltaseek reads version 1)");
-    }
+    root.schema_version();
     const auto relative = [&](const std::string& key) {
         return (fs::path(dir) / root.string(key)).lexically_normal().string();
     };

@@ -84,22 +84,14 @@ Figure distance_figure(const StudyResult& result, const SceneBundle& bundle,
         caption += " Dashed lines: medians over the " + std::to_string(both) +
                    " changes both the chassis and the wrist routes observe.";
     }
-    const std::vector<std::string> caption_lines =
-        svg::wrap(caption, kWidth - 40.0, 11.5);
+    const std::vector<std::string> caption_lines = svg::caption_lines(caption, kWidth);
     const double caption_top = axis_bottom + 56.0;
-    const double height = caption_top + 16.0 * caption_lines.size() + 10.0;
+    const double height = svg::height_with_caption(caption_top, caption_lines.size());
 
     svg::Document doc(kWidth, height, title);
-    svg::TextStyle title_style;
-    title_style.size = 17.0;
-    title_style.bold = true;
-    doc.text(20.0, 28.0, title, title_style);
-    svg::TextStyle subtitle;
-    subtitle.size = 12.0;
-    subtitle.fill = "#444444";
-    doc.text(20.0, 48.0,
-             "per change and route configuration, metres from the route's first station",
-             subtitle);
+    svg::heading(
+        doc, title,
+        "per change and route configuration, metres from the route's first station");
 
     // Legend row: one swatch per configuration, then the median lines.
     svg::TextStyle legend_text;
@@ -230,16 +222,9 @@ Figure distance_figure(const StudyResult& result, const SceneBundle& bundle,
         }
     }
 
-    svg::Style axis;
-    axis.stroke = "#555555";
-    axis.stroke_width = 1.0;
-    doc.line(kLeft, kTop, kLeft, axis_bottom, axis);
-    doc.line(kLeft, axis_bottom, kLeft + kPlotWidth, axis_bottom, axis);
+    svg::bar_axes(doc, kLeft, kTop, kLeft + kPlotWidth, axis_bottom);
 
-    svg::TextStyle caption_style;
-    caption_style.size = 11.5;
-    caption_style.fill = "#333333";
-    svg::text_lines(doc, 20.0, caption_top, caption_lines, 16.0, caption_style);
+    svg::caption(doc, caption_top, caption_lines);
     return {"figure_distance.svg", title, doc.str()};
 }
 

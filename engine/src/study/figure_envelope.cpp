@@ -191,22 +191,14 @@ Figure envelope_figure(const StudyResult& result, const SceneBundle& bundle,
             "Change boxes are drawn at their true heights at a representative "
             "distance.";
     }
-    const std::vector<std::string> caption_lines =
-        svg::wrap(caption, kWidth - 40.0, 11.5);
+    const std::vector<std::string> caption_lines = svg::caption_lines(caption, kWidth);
     const double caption_top = kTop + kPlotHeight + 62.0;
-    const double height = caption_top + 16.0 * caption_lines.size() + 10.0;
+    const double height = svg::height_with_caption(caption_top, caption_lines.size());
 
     svg::Document doc(kWidth, height, title);
-    svg::TextStyle title_style;
-    title_style.size = 17.0;
-    title_style.bold = true;
-    doc.text(20.0, 28.0, title, title_style);
-    svg::TextStyle subtitle;
-    subtitle.size = 12.0;
-    subtitle.fill = "#444444";
-    doc.text(20.0, 48.0,
-             "x: horizontal distance from the camera (m); z: height above the floor (m)",
-             subtitle);
+    svg::heading(
+        doc, title,
+        "x: horizontal distance from the camera (m); z: height above the floor (m)");
 
     // Grid and axes.
     doc.begin_group("axes");
@@ -464,10 +456,7 @@ Figure envelope_figure(const StudyResult& result, const SceneBundle& bundle,
     value_style.size = 11.0;
     svg::text_lines(doc, kSide + 8.0, values_top + 38.0, values, 16.0, value_style);
 
-    svg::TextStyle caption_style;
-    caption_style.size = 11.5;
-    caption_style.fill = "#333333";
-    svg::text_lines(doc, 20.0, caption_top, caption_lines, 16.0, caption_style);
+    svg::caption(doc, caption_top, caption_lines);
     return {"figure_envelope.svg", title, doc.str()};
 }
 

@@ -148,7 +148,7 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
         "stop is "
         "a run of stations at one base position (other headings or arm postures), listed "
         "with its stations in study.md.";
-    const std::vector<std::string> caption_lines = svg::wrap(caption, width - 40.0, 11.5);
+    const std::vector<std::string> caption_lines = svg::caption_lines(caption, width);
 
     // Legend content, to size the canvas.
     std::vector<svg::LegendEntry> route_entries;
@@ -244,19 +244,11 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
     const double content_bottom =
         std::max(kMapTop + map_height + 64.0, kMapTop + legend_total);
     const double caption_top = content_bottom + 20.0;
-    const double height = caption_top + 16.0 * caption_lines.size() + 10.0;
+    const double height = svg::height_with_caption(caption_top, caption_lines.size());
 
     svg::Document doc(width, height, title);
-    svg::TextStyle title_style;
-    title_style.size = 17.0;
-    title_style.bold = true;
-    doc.text(20.0, 28.0, title, title_style);
-    svg::TextStyle subtitle;
-    subtitle.size = 12.0;
-    subtitle.fill = "#444444";
     const std::string scene = result.scene_name.empty() ? bundle.name : result.scene_name;
-    doc.text(20.0, 48.0, scene + ": plan view, x and y in metres (world frame)",
-             subtitle);
+    svg::heading(doc, title, scene + ": plan view, x and y in metres (world frame)");
 
     // Metre grid and tick labels.
     doc.begin_group("grid");
@@ -510,10 +502,7 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
         doc.text(o.x() - 6.0, o.y() - 46.0, "+y (up on the map)", label);
     }
 
-    svg::TextStyle caption_style;
-    caption_style.size = 11.5;
-    caption_style.fill = "#333333";
-    svg::text_lines(doc, 20.0, caption_top, caption_lines, 16.0, caption_style);
+    svg::caption(doc, caption_top, caption_lines);
     return {"figure_room_map.svg", title, doc.str()};
 }
 

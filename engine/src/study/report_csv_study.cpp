@@ -2,29 +2,13 @@
 #include <string>
 
 #include "deltaseek/study_report.h"
+#include "text_cells.h"
 
 namespace deltaseek {
 namespace {
 
-// RFC 4180: ids may hold commas or quotes (IFC names do), so quote when needed.
-std::string cell(const std::string& text) {
-    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-    std::string quoted = "\"";
-    for (const char c : text) {
-        if (c == '"') quoted += '"';
-        quoted += c;
-    }
-    return quoted + "\"";
-}
-
-std::string fixed(double value, int digits) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-    std::string out = buffer;
-    if (out.find_first_not_of("-0.") == std::string::npos && out[0] == '-')
-        out.erase(0, 1);
-    return out;
-}
+using textfmt::csv_cell;
+using textfmt::fixed;
 
 int admissible_poses(const StudyResult& result, Configuration configuration, int change) {
     int sum = 0;
@@ -48,12 +32,12 @@ std::string study_csv(const StudyResult& result, const SceneBundle& /*bundle*/,
     for (const ConfigurationResult& r : result.configurations) {
         for (int c = 0; c < static_cast<int>(r.outcomes.size()); ++c) {
             const ChangeOutcome& o = r.outcomes[c];
-            csv += std::string(to_string(r.configuration)) + "," + cell(o.change_id) +
-                   "," + cell(o.observability_class) + "," + to_string(o.type) + "," +
+            csv += std::string(to_string(r.configuration)) + "," + csv_cell(o.change_id) +
+                   "," + csv_cell(o.observability_class) + "," + to_string(o.type) + "," +
                    (o.detected ? "true" : "false") + "," +
                    (o.distance ? fixed(*o.distance, 4) : "") + "," +
                    (o.resolved_by ? to_string(*o.resolved_by) : "") + "," +
-                   fixed(o.best_visibility, 4) + "," + cell(o.miss) + "," +
+                   fixed(o.best_visibility, 4) + "," + csv_cell(o.miss) + "," +
                    std::to_string(admissible_poses(result, r.configuration, c)) + "\n";
         }
     }

@@ -5,19 +5,12 @@
 #include <vector>
 
 #include "deltaseek/study_report.h"
+#include "text_cells.h"
 
 namespace deltaseek {
 namespace {
 
-std::string fixed(double value, int digits) {
-    char buffer[64];
-    std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
-    std::string out = buffer;
-    // -0.00 reads as a sign error.
-    if (out.find_first_not_of("-0.") == std::string::npos && out[0] == '-')
-        out.erase(0, 1);
-    return out;
-}
+using textfmt::fixed;
 
 std::string metres(const std::optional<double>& value, int digits = 2) {
     return value ? fixed(*value, digits) : "—";

@@ -329,4 +329,44 @@ std::string configuration_colour(std::string_view configuration) {
     return "#666666";
 }
 
+namespace {
+constexpr double kCaptionSize = 11.5;
+constexpr double kCaptionLineHeight = 16.0;
+constexpr double kMargin = 20.0;
+}  // namespace
+
+void heading(Document& doc, std::string_view title, std::string_view subtitle) {
+    TextStyle title_style;
+    title_style.size = 17.0;
+    title_style.bold = true;
+    doc.text(kMargin, 28.0, title, title_style);
+    TextStyle subtitle_style;
+    subtitle_style.size = 12.0;
+    subtitle_style.fill = "#444444";
+    doc.text(kMargin, 48.0, subtitle, subtitle_style);
+}
+
+std::vector<std::string> caption_lines(std::string_view caption, double figure_width) {
+    return wrap(caption, figure_width - 2.0 * kMargin, kCaptionSize);
+}
+
+double height_with_caption(double top, std::size_t lines) {
+    return top + kCaptionLineHeight * static_cast<double>(lines) + 10.0;
+}
+
+void caption(Document& doc, double top, const std::vector<std::string>& lines) {
+    TextStyle style;
+    style.size = kCaptionSize;
+    style.fill = "#333333";
+    text_lines(doc, kMargin, top, lines, kCaptionLineHeight, style);
+}
+
+void bar_axes(Document& doc, double left, double top, double right, double bottom) {
+    Style axis;
+    axis.stroke = "#555555";
+    axis.stroke_width = 1.0;
+    doc.line(left, top, left, bottom, axis);
+    doc.line(left, bottom, right, bottom, axis);
+}
+
 }  // namespace deltaseek::svg

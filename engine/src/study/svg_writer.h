@@ -127,4 +127,16 @@ double legend_height(std::string_view heading, std::size_t entries);
 std::string class_colour(std::string_view observability_class);
 std::string configuration_colour(std::string_view configuration);
 
+// The frame every figure shares: a bold title and a grey subtitle at the top left,
+// a caption wrapped to the figure's width at the bottom.
+void heading(Document& doc, std::string_view title, std::string_view subtitle);
+std::vector<std::string> caption_lines(std::string_view caption, double figure_width);
+// The canvas height for a caption of `lines` lines whose first baseline is at `top`.
+double height_with_caption(double top, std::size_t lines);
+void caption(Document& doc, double top, const std::vector<std::string>& lines);
+
+// A bar chart's axes: the vertical at x = left from top to bottom and the horizontal
+// along y = bottom from left to right.
+void bar_axes(Document& doc, double left, double top, double right, double bottom);
+
 }  // namespace deltaseek::svg

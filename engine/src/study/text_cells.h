@@ -1,0 +1,31 @@
+#pragma once
+
+#include <cstdio>
+#include <string>
+
+namespace deltaseek::textfmt {
+
+// `value` with exactly `digits` decimals in the "C" format; -0.00 prints as 0.00,
+// which would read as a sign error in a table.
+inline std::string fixed(double value, int digits) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+    std::string out = buffer;
+    if (out.find_first_not_of("-0.") == std::string::npos && out[0] == '-')
+        out.erase(0, 1);
+    return out;
+}
+
+// One CSV cell (RFC 4180): ids and IFC names may hold commas, quotes or line breaks,
+// so such a cell is quoted with its quotes doubled.
+inline std::string csv_cell(const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (const char c : text) {
+        if (c == '"') quoted += '"';
+        quoted += c;
+    }
+    return quoted + "\"";
+}
+
+}  // namespace deltaseek::textfmt
