@@ -2,22 +2,18 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <deque>
 #include <limits>
 #include <memory>
 #include <mutex>
-#include <new>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
 #include <utility>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
+#include "path/page_memory.h"
 
 namespace deltaseek {
 namespace {
@@ -53,113 +49,9 @@ inline double steps_metres(double resolution, std::int32_t edges,
     return resolution * key;
 }
 
-// ---- Memory ---------------------------------------------------------------------------
-//
-// On the target machine (a paravirtualised guest) the first write to a fresh 4 kB
-// page costs ~12 us, as much as computing a few hundred cells of a field. A Hall B
-// field stored as doubles is 95 such pages, which cost more than the Dijkstra run.
-// So fields are stored compactly (2 bytes a cell), the scratch buffers are kept per
-// thread, and the large buffers come from blocks of whole 2 MiB pages with
-// transparent huge pages requested (madvise), where a fresh page costs ~30 times
-// less per byte. Without THP such blocks behave like any other allocation.
-
-constexpr std::size_t kHugePage = std::size_t{2} << 20;
-constexpr std::size_t kLargeBlock = std::size_t{256} << 10;  // THP from this size on
-
-std::size_t round_up(std::size_t n, std::size_t to) { return (n + to - 1) / to * to; }
-
-// A 64-byte-aligned block of memory, contents unspecified. From kLargeBlock on it is
-// whole 2 MiB pages (rounded up), mapped with transparent huge pages requested.
-class PageBlock {
-  public:
-    explicit PageBlock(std::size_t bytes) {
-        bytes = round_up(std::max<std::size_t>(bytes, 1), 64);
-#if defined(__linux__)
-        if (bytes >= kLargeBlock) {
-            size_ = round_up(bytes, kHugePage);
-            // Map one huge page more, then unmap the ends so the block is aligned.
-            const std::size_t mapped = size_ + kHugePage;
-            void* map = ::mmap(nullptr, mapped, PROT_READ | PROT_WRITE,
-                               MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-            if (map == MAP_FAILED) throw std::bad_alloc();
-            const auto base = reinterpret_cast<std::uintptr_t>(map);
-            const std::uintptr_t aligned = round_up(base, kHugePage);
-            if (aligned > base) ::munmap(map, aligned - base);
-            const std::uintptr_t end = base + mapped;
-            if (end > aligned + size_)
-                ::munmap(reinterpret_cast<void*>(aligned + size_), end - aligned - size_);
-            data_ = reinterpret_cast<std::byte*>(aligned);
-            mapped_ = true;
-#if defined(MADV_HUGEPAGE)
-            ::madvise(data_, size_, MADV_HUGEPAGE);  // a request; failure is harmless
-#endif
-            return;
-        }
-#endif
-        size_ = bytes;
-        data_ = static_cast<std::byte*>(::operator new (size_, std::align_val_t{64}));
-    }
-    ~PageBlock() {
-#if defined(__linux__)
-        if (mapped_) {
-            ::munmap(data_, size_);
-            return;
-        }
-#endif
-        ::operator delete (data_, std::align_val_t{64});
-    }
-    PageBlock(const PageBlock&) = delete;
-    PageBlock& operator=(const PageBlock&) = delete;
-
-    std::byte* data() const { return data_; }
-    std::size_t size() const { return size_; }
-
-  private:
-    std::size_t size_ = 0;
-    std::byte* data_ = nullptr;
-    bool mapped_ = false;
-};
-
-// Hands out 64-byte-aligned pieces of shared PageBlocks, bump-allocated: 2 MiB blocks
-// for fields of 32 kB or more (21 Hall B fields a block), smaller ones for small
-// grids. A block goes back to the system when the last field in it is dropped,
-// except the current one, which starts over once no field uses it (after
-// clear_cache, say), so its pages are written again rather than faulted in afresh.
-// Thread-safe.
-class FieldArena {
-  public:
-    struct Piece {
-        std::shared_ptr<const PageBlock> block;
-        std::byte* data = nullptr;
-    };
-
-    Piece allocate(std::size_t bytes) {
-        bytes = round_up(std::max<std::size_t>(bytes, 1), 64);
-        std::lock_guard lock(mutex_);
-        if (current_ && current_.use_count() == 1) {
-            // Only this arena holds the block. The fence pairs with the release in
-            // the last field's shared_ptr decrement: its reads of the block happen
-            // before our writes.
-            std::atomic_thread_fence(std::memory_order_acquire);
-            used_ = 0;
-        }
-        if (!current_ || used_ + bytes > current_->size()) {
-            const std::size_t block = bytes >= (std::size_t{32} << 10)
-                                          ? std::max(bytes, kHugePage)
-                                          : std::max(16 * bytes, std::size_t{4} << 10);
-            current_ = std::make_shared<const PageBlock>(block);
-            used_ = 0;
-        }
-        Piece piece{current_, current_->data() + used_};
-        used_ += bytes;
-        return piece;
-    }
-
-  private:
-    std::mutex mutex_;
-    std::shared_ptr<const PageBlock> current_;
-    std::size_t used_ = 0;
-};
+using path_memory::FieldArena;
+using path_memory::PageBlock;
+using path_memory::round_up;
 
 // ---- Fields ---------------------------------------------------------------------------
 
