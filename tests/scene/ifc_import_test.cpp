@@ -201,6 +201,18 @@ TEST(IfcImport, RoomClipCutsInTheElementFrame) {
               1e-6);
 }
 
+// Importing the wall fixture with options.overlay fails at line 2 of the overlay.
+void expect_overlay_error(const IfcImportOptions& options, const std::string& words) {
+    try {
+        import_ifc(fixture("wall_opening.ifc"), options);
+        ADD_FAILURE() << options.overlay << ": expected InputError";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.file(), options.overlay);
+        EXPECT_EQ(e.line(), 2);
+        EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+}
+
 TEST(IfcImport, OverlayAddsElements) {
     IfcImportOptions options;
     options.overlay = test::source_dir() + "/scenes/overlays/hall_b_fitout.yaml";
@@ -213,28 +225,14 @@ TEST(IfcImport, OverlayAddsElements) {
         "ifc/dup_overlay.yaml",
         "elements:\n- id: 2O2Fr$t4X7Zf8NOew3FLOH\n  pose: {xyz: [0, 0, 0]}\n"
         "  geometry: {type: box, size: [1, 1, 1]}\n");
-    try {
-        import_ifc(fixture("wall_opening.ifc"), options);
-        FAIL() << "expected InputError";
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.file(), options.overlay);
-        EXPECT_EQ(e.line(), 2);
-        EXPECT_NE(std::string(e.what()).find("has the id of"), std::string::npos);
-    }
+    expect_overlay_error(options, "has the id of");
 
     // The manifest is written elsewhere, so an overlay mesh's file would not follow.
     options.overlay = test::write_temp_file(
         "ifc/mesh_overlay.yaml",
         "elements:\n- id: tank\n  pose: {xyz: [0, 0, 0]}\n"
         "  geometry: {type: mesh, file: tank.ply, size: [1, 1, 1]}\n");
-    try {
-        import_ifc(fixture("wall_opening.ifc"), options);
-        FAIL() << "expected InputError";
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.file(), options.overlay);
-        EXPECT_EQ(e.line(), 2);
-        EXPECT_NE(std::string(e.what()).find("is a mesh"), std::string::npos) << e.what();
-    }
+    expect_overlay_error(options, "is a mesh");
 }
 
 void expect_input_error(const std::string& path, const std::string& words,
