@@ -94,39 +94,17 @@ Figure distance_figure(const StudyResult& result, const SceneBundle& bundle,
         "per change and route configuration, metres from the route's first station");
 
     // Legend row: one swatch per configuration, then the median lines.
-    svg::TextStyle legend_text;
-    legend_text.size = 11.5;
     double lx = 20.0;
     for (const ConfigurationResult& r : result.configurations) {
         const std::string name = to_string(r.configuration);
-        svg::Style swatch;
-        swatch.fill = svg::configuration_colour(name);
-        doc.rect(lx, 62.0, 18.0, 11.0, swatch);
         const std::string label = name + " route (" + std::to_string(r.detected) +
                                   " of " + std::to_string(r.outcomes.size()) +
                                   " observed)";
-        doc.text(lx + 24.0, 72.0, label, legend_text);
-        lx += 24.0 + svg::text_width(label, 11.5) + 20.0;
+        lx = svg::legend_row_entry(doc, lx, svg::configuration_colour(name), label, 20.0);
     }
 
-    doc.begin_group("axes");
-    svg::Style grid;
-    grid.stroke = "#e4e4e4";
-    grid.stroke_width = 0.8;
-    svg::TextStyle tick;
-    tick.size = 11.0;
-    tick.anchor = "middle";
-    for (const double t : x_ticks) {
-        doc.line(px(t), kTop, px(t), axis_bottom, grid);
-        doc.text(px(t), axis_bottom + 16.0, svg::number(t, 1), tick);
-    }
-    svg::TextStyle axis_label;
-    axis_label.size = 12.5;
-    axis_label.anchor = "middle";
-    doc.text(kLeft + kPlotWidth / 2.0, axis_bottom + 36.0,
-             "drivable distance from the first station to first observation (m)",
-             axis_label);
-    doc.end_group();
+    svg::value_axis(doc, x_ticks, kLeft, kPlotWidth, kTop, axis_bottom,
+                    "drivable distance from the first station to first observation (m)");
 
     // Medians: reference lines under the bars, labelled above the plot on two rows.
     struct Median {
@@ -158,17 +136,7 @@ Figure distance_figure(const StudyResult& result, const SceneBundle& bundle,
 
     double y = kTop + 4.0;
     for (const svg::ClassGroup& group : groups) {
-        svg::Style swatch;
-        swatch.fill = svg::class_colour(group.observability_class);
-        doc.rect(20.0, y + 6.0, 12.0, 12.0, swatch);
-        svg::TextStyle header;
-        header.size = 12.5;
-        header.bold = true;
-        doc.text(38.0, y + 16.0, group.observability_class + " class", header);
-        svg::Style rule;
-        rule.stroke = "#cccccc";
-        rule.stroke_width = 0.8;
-        doc.line(20.0, y + 1.0, kLeft + kPlotWidth, y + 1.0, rule);
+        svg::class_header(doc, y, group.observability_class, kLeft + kPlotWidth);
         y += kClassHeader;
         for (const int c : group.changes) {
             doc.begin_group(changes[c].id);

@@ -92,54 +92,23 @@ Figure pose_share_figure(const StudyResult& result, const SceneBundle& bundle,
                      ") as a share of that camera's distinct candidate poses, %");
 
     // Horizontal legend under the subtitle.
-    svg::TextStyle legend_text;
-    legend_text.size = 11.5;
     double lx = kLeft;
     for (const Series& s : series) {
-        svg::Style swatch;
-        swatch.fill = svg::configuration_colour(s.name);
-        doc.rect(lx, 62.0, 18.0, 11.0, swatch);
         const std::string label = s.name + " camera (of " +
                                   std::to_string(s.capability->poses.size()) + " poses)";
-        doc.text(lx + 24.0, 72.0, label, legend_text);
-        lx += 24.0 + svg::text_width(label, 11.5) + 24.0;
+        lx = svg::legend_row_entry(doc, lx, svg::configuration_colour(s.name), label,
+                                   24.0);
     }
 
     const auto px = [&](double percent) { return kLeft + percent / x_max * kPlotWidth; };
-    doc.begin_group("axes");
-    svg::Style grid;
-    grid.stroke = "#e4e4e4";
-    grid.stroke_width = 0.8;
-    svg::TextStyle tick;
-    tick.size = 11.0;
-    tick.anchor = "middle";
-    for (const double t : x_ticks) {
-        doc.line(px(t), kTop, px(t), axis_bottom, grid);
-        doc.text(px(t), axis_bottom + 16.0, svg::number(t, 1), tick);
-    }
-    svg::TextStyle axis_label;
-    axis_label.size = 12.5;
-    axis_label.anchor = "middle";
-    doc.text(kLeft + kPlotWidth / 2.0, axis_bottom + 36.0,
-             "share of the camera's distinct candidate poses with V ≥ " +
-                 svg::number(threshold, 2) + " (%)",
-             axis_label);
-    doc.end_group();
+    svg::value_axis(doc, x_ticks, kLeft, kPlotWidth, kTop, axis_bottom,
+                    "share of the camera's distinct candidate poses with V ≥ " +
+                        svg::number(threshold, 2) + " (%)");
 
     double y = kTop + 4.0;
     for (const Row& row : rows) {
         if (row.header) {
-            svg::Style swatch;
-            swatch.fill = svg::class_colour(row.observability_class);
-            doc.rect(20.0, y + 6.0, 12.0, 12.0, swatch);
-            svg::TextStyle header;
-            header.size = 12.5;
-            header.bold = true;
-            doc.text(38.0, y + 16.0, row.label + " class", header);
-            svg::Style rule;
-            rule.stroke = "#cccccc";
-            rule.stroke_width = 0.8;
-            doc.line(20.0, y + 1.0, kLeft + kPlotWidth, y + 1.0, rule);
+            svg::class_header(doc, y, row.observability_class, kLeft + kPlotWidth);
             y += kClassHeader;
             continue;
         }

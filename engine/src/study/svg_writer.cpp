@@ -369,4 +369,53 @@ void bar_axes(Document& doc, double left, double top, double right, double botto
     doc.line(left, bottom, right, bottom, axis);
 }
 
+void value_axis(Document& doc, const std::vector<double>& ticks, double left,
+                double width, double top, double bottom, std::string_view label) {
+    const double max = ticks.back();
+    doc.begin_group("axes");
+    Style grid;
+    grid.stroke = "#e4e4e4";
+    grid.stroke_width = 0.8;
+    TextStyle tick;
+    tick.size = 11.0;
+    tick.anchor = "middle";
+    for (const double t : ticks) {
+        const double x = left + t / max * width;
+        doc.line(x, top, x, bottom, grid);
+        doc.text(x, bottom + 16.0, number(t, 1), tick);
+    }
+    TextStyle axis_label;
+    axis_label.size = 12.5;
+    axis_label.anchor = "middle";
+    doc.text(left + width / 2.0, bottom + 36.0, label, axis_label);
+    doc.end_group();
+}
+
+void class_header(Document& doc, double y, const std::string& observability_class,
+                  double right) {
+    Style swatch;
+    swatch.fill = class_colour(observability_class);
+    doc.rect(20.0, y + 6.0, 12.0, 12.0, swatch);
+    TextStyle header;
+    header.size = 12.5;
+    header.bold = true;
+    doc.text(38.0, y + 16.0, observability_class + " class", header);
+    Style rule;
+    rule.stroke = "#cccccc";
+    rule.stroke_width = 0.8;
+    doc.line(20.0, y + 1.0, right, y + 1.0, rule);
+}
+
+double legend_row_entry(Document& doc, double x, const std::string& colour,
+                        const std::string& label, double gap) {
+    constexpr double kSize = 11.5;
+    Style swatch;
+    swatch.fill = colour;
+    doc.rect(x, 62.0, 18.0, 11.0, swatch);
+    TextStyle text;
+    text.size = kSize;
+    doc.text(x + 24.0, 72.0, label, text);
+    return x + 24.0 + text_width(label, kSize) + gap;
+}
+
 }  // namespace deltaseek::svg

@@ -139,4 +139,20 @@ void caption(Document& doc, double top, const std::vector<std::string>& lines);
 // along y = bottom from left to right.
 void bar_axes(Document& doc, double left, double top, double right, double bottom);
 
+// A horizontal bar chart's value axis, as group "axes": a light vertical grid line
+// from top to bottom at each tick (x = left + tick / ticks.back() * width), the
+// tick's value below it, and `label` centred under the ticks.
+void value_axis(Document& doc, const std::vector<double>& ticks, double left,
+                double width, double top, double bottom, std::string_view label);
+
+// A bar chart's class header at y: a rule across from x = 20 to `right`, a swatch in
+// the class's colour and "<class> class" in bold.
+void class_header(Document& doc, double y, const std::string& observability_class,
+                  double right);
+
+// One entry of a legend row under the subtitle: a colour swatch and its label at x.
+// Returns the x of the next entry, `gap` px after the label.
+double legend_row_entry(Document& doc, double x, const std::string& colour,
+                        const std::string& label, double gap);
+
 }  // namespace deltaseek::svg
