@@ -45,9 +45,11 @@ target_include_directories(deltaseek
 target_link_libraries(deltaseek
   PUBLIC Eigen3::Eigen
   PRIVATE embree OpenMP::OpenMP_CXX yaml-cpp nlohmann_json::nlohmann_json assimp::assimp)
-target_compile_definitions(deltaseek PUBLIC
-  DELTASEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  DELTASEEK_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(deltaseek PUBLIC DELTASEEK_VERSION="${PROJECT_VERSION}")
+# The source folder only where it is read, so that the other objects do not depend on
+# where the tree is checked out (compiler caches share them between checkouts).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/src/scene/scene_bundle_yaml.cpp
+  PROPERTIES COMPILE_DEFINITIONS DELTASEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB deltaseek_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/deltaseek/*.cpp)
 add_executable(deltaseek_cli ${deltaseek_cli_sources})

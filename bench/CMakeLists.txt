@@ -8,3 +8,5 @@ foreach(source ${deltaseek_bench_sources})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${PROJECT_SOURCE_DIR}/kernels)
   target_link_libraries(${name} PRIVATE deltaseek benchmark::benchmark OpenMP::OpenMP_CXX)
 endforeach()
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/path_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ifc_bench.cpp
+  PROPERTIES COMPILE_DEFINITIONS DELTASEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
