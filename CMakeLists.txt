@@ -20,6 +20,7 @@ find_package(OpenMP REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # GCC 12 reports -Wrestrict inside libstdc++ for plain string concatenation at -O2
@@ -46,6 +47,17 @@ target_link_libraries(deltaseek
   PUBLIC Eigen3::Eigen
   PRIVATE embree OpenMP::OpenMP_CXX yaml-cpp nlohmann_json::nlohmann_json assimp::assimp)
 target_compile_definitions(deltaseek PUBLIC DELTASEEK_VERSION="${PROJECT_VERSION}")
+target_link_libraries(deltaseek PRIVATE OpenSSL::Crypto)
+# The git commit, regenerated at every build (only engine/src/io/build_info.cpp reads it).
+set(deltaseek_generated ${PROJECT_BINARY_DIR}/generated)
+add_custom_target(deltaseek_commit
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${deltaseek_generated}/build_commit.h
+          -P ${PROJECT_SOURCE_DIR}/tools/scripts/build_commit.cmake
+  BYPRODUCTS ${deltaseek_generated}/build_commit.h
+  COMMENT "")
+add_dependencies(deltaseek deltaseek_commit)
+target_include_directories(deltaseek PRIVATE ${deltaseek_generated})
 # The source folder only where it is read, so that the other objects do not depend on
 # where the tree is checked out (compiler caches share them between checkouts).
 set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/src/scene/scene_bundle_yaml.cpp

@@ -11,3 +11,20 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp PROPERTIE
   COMPILE_DEFINITIONS "DELTASEEK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";DELTASEEK_CLI_PATH=\"$<TARGET_FILE:deltaseek_cli>\"")
 add_dependencies(deltaseek_tests deltaseek_cli)
 gtest_discover_tests(deltaseek_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Every JSON output against its schema in docs/schemas/. Needs a python3 with the
+# jsonschema module (Debian's python3-jsonschema, which bootstrap.sh installs).
+find_program(DELTASEEK_SCHEMA_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DELTASEEK_SCHEMA_PYTHON)
+  execute_process(COMMAND ${DELTASEEK_SCHEMA_PYTHON} -c "import jsonschema"
+    RESULT_VARIABLE deltaseek_jsonschema_missing OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(DELTASEEK_SCHEMA_PYTHON AND NOT deltaseek_jsonschema_missing)
+  add_test(NAME JsonSchemas.AllOutputsValidate
+    COMMAND ${DELTASEEK_SCHEMA_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schemas/validate_json_outputs.py
+            $<TARGET_FILE:deltaseek_cli> ${PROJECT_SOURCE_DIR}/docs/schemas)
+  set_tests_properties(JsonSchemas.AllOutputsValidate PROPERTIES TIMEOUT 600)
+else()
+  message(WARNING "deltaseek: python3 with jsonschema not found (apt-get install "
+                  "python3-jsonschema): the JSON schema test is left out")
+endif()

@@ -14,6 +14,8 @@
 //  - The stream calls (rtcOccluded1M, rtcOccludedNM) are gone; we do not use them.
 #include "cpu/embree_device.h"
 
+#include "deltaseek/kernels/occlusion_kernel.h"
+
 #include "cpu/solid_boxes.h"
 
 #include <embree3/rtcore.h>
@@ -377,3 +379,9 @@ const char* EmbreeScene::first_error_message() const noexcept {
 }
 
 }  // namespace deltaseek::kernels::cpu
+
+namespace deltaseek::kernels {
+
+const char* ray_tracer_version() noexcept { return "Embree " RTC_VERSION_STRING; }
+
+}  // namespace deltaseek::kernels

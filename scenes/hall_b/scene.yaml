@@ -1,5 +1,5 @@
 # Hall B study: the scene, its changes, the robot and the study defaults, so every
-# deltaseek command runs on it without flags. Defaults from reference-model
+# deltaseek command runs on it without flags. Defaults from docs/model.md
 # sections 4 and 7 (candidate-pose room rectangle, start, route budget).
 schema_version: 1
 name: hall_b

@@ -18,7 +18,8 @@ std::string study_bytes(int threads, kernels::Backend backend) {
     options.candidates.start_hint = *scene.defaults.start;
     options.visibility = {backend, threads};
     options.camera = robot.camera;
-    return study_json(run_study(scene, robot, options), scene, robot);
+    return study_json(provenance_of("study", scene, robot),
+                      run_study(scene, robot, options), scene, robot);
 }
 
 TEST(StudyDeterminism, SameBytesAtOneAndFourThreads) {

@@ -22,7 +22,10 @@ void run(const EnvelopeOptions& options) {
     const EnvelopeReport report = vertical_envelope(
         inputs.robot, camera, &inputs.scene.nominal, &inputs.scene.scenario);
     if (options.scene.json) {
-        emit(options.scene, envelope_json(report));
+        Provenance source = provenance("envelope", options.scene, inputs, nullptr);
+        source.add_option("camera", options.camera);
+        source.add_option("far", camera.far);
+        emit(options.scene, envelope_json(source, report));
         return;
     }
     std::printf("vertical sensing envelope at the %.2f m axial cutoff\n", report.far);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include <deltaseek/deltaseek.h>
 #include <CLI/CLI.hpp>
@@ -17,7 +18,10 @@ int main(int argc, char** argv) {
         "Without scene arguments every command uses the shipped Hall B scene and the "
         "Husky A300 + UR5e robot."};
     app.require_subcommand(1);
-    app.set_version_flag("--version", DELTASEEK_VERSION);
+    std::string version = deltaseek::version_text();
+    version.pop_back();  // CLI11 ends the line itself
+    app.set_version_flag("--version", version,
+                         "Print the version, the git commit and the library versions");
     deltaseek::cli::add_registered_commands(app);
     try {
         app.parse(argc, argv);

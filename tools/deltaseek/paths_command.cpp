@@ -16,8 +16,9 @@ struct PathsOptions {
 
 void run(const PathsOptions& options) {
     const Inputs inputs = load_inputs(options.scene);
-    const CandidateSet candidates = generate_candidates(
-        inputs.scene.nominal, candidate_options(options.scene, inputs));
+    const CandidateOptions candidate_settings = candidate_options(options.scene, inputs);
+    const CandidateSet candidates =
+        generate_candidates(inputs.scene.nominal, candidate_settings);
     OccupancyGridOptions grid;
     grid.resolution = options.resolution;
     grid.inflation = inputs.robot.circumscribed_radius;
@@ -26,7 +27,10 @@ void run(const PathsOptions& options) {
     const PathStatistics stats = path_statistics(
         candidates.positions, distance, {.threads = thread_count(options.threads)});
     if (options.scene.json) {
-        emit(options.scene, paths_json(stats));
+        Provenance source =
+            provenance("paths", options.scene, inputs, &candidate_settings);
+        source.add_option("resolution", options.resolution);
+        emit(options.scene, paths_json(source, stats));
         return;
     }
     std::printf(

@@ -11,12 +11,15 @@ namespace {
 
 void run(const SceneOptions& options) {
     const Inputs inputs = load_inputs(options);
+    const CandidateOptions candidate_settings = candidate_options(options, inputs);
     const CandidateSet candidates =
-        generate_candidates(inputs.scene.nominal, candidate_options(options, inputs));
+        generate_candidates(inputs.scene.nominal, candidate_settings);
     const std::vector<SensorPose> chassis = chassis_poses(candidates, inputs.robot);
     const std::vector<SensorPose> wrist = wrist_poses(candidates, inputs.robot);
     if (options.json) {
-        emit(options, poses_json(candidates, inputs.robot, chassis, wrist));
+        emit(options,
+             poses_json(provenance("poses", options, inputs, &candidate_settings),
+                        candidates, inputs.robot, chassis, wrist));
         return;
     }
     std::printf("scene %s, robot %s\n", inputs.scene.name.c_str(),

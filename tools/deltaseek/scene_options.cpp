@@ -116,6 +116,22 @@ void add_out_file_option(CLI::App& command, std::string& out) {
     command.add_option("--out", out, "Write the output to FILE instead of stdout");
 }
 
+Provenance provenance(const std::string& command, const SceneOptions& options,
+                      const Inputs& inputs, const CandidateOptions* candidates) {
+    Provenance result = provenance_of(command, inputs.scene, inputs.robot);
+    if (candidates != nullptr) {
+        result.add_option("spacing", options.spacing);
+        result.add_option("yaws", std::int64_t{options.yaws});
+        if (candidates->room) {
+            const auto& r = *candidates->room;
+            result.add_option("room", std::vector<double>{r[0], r[1], r[2], r[3]});
+        } else {
+            result.add_option("room", std::string("whole scene"));
+        }
+    }
+    return result;
+}
+
 void emit(const SceneOptions& options, const std::string& text) {
     if (options.out.empty()) {
         std::cout << text;

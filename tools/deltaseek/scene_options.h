@@ -46,6 +46,11 @@ Inputs load_inputs(const SceneOptions& options);
 
 CandidateOptions candidate_options(const SceneOptions& options, const Inputs& inputs);
 
+// Where a JSON document comes from: the files `inputs` were read from, hashed, and
+// the candidate-pose options as used (spacing, yaws, room). Commands add their own.
+Provenance provenance(const std::string& command, const SceneOptions& options,
+                      const Inputs& inputs, const CandidateOptions* candidates);
+
 // Prints a document to stdout, or writes it atomically to options.out.
 void emit(const SceneOptions& options, const std::string& text);
 

@@ -52,9 +52,16 @@ void run(const StudyCommandOptions& options) {
         };
     }
     const StudyResult study = run_study(inputs.scene, inputs.robot, study_options);
+    Provenance source =
+        provenance("study", options.scene, inputs, &study_options.candidates);
+    source.add_option("config", options.config);
+    source.add_option("budget", study_options.route.budget);
+    const Eigen::Vector2d& start = study_options.candidates.start_hint;
+    source.add_option("start", std::vector<double>{start.x(), start.y()});
+    source.add_option("camera", options.camera);
 
     if (!options.out_dir.empty()) {
-        const FileSet files = study_files(study, inputs.scene, inputs.robot);
+        const FileSet files = study_files(source, study, inputs.scene, inputs.robot);
         write_folder_atomically(options.out_dir, files);
         if (!options.quiet) {
             std::fprintf(stderr, "wrote %zu files to %s (open study.md or index.html)\n",
@@ -62,7 +69,7 @@ void run(const StudyCommandOptions& options) {
         }
     }
     if (options.scene.json) {
-        std::cout << study_json(study, inputs.scene, inputs.robot);
+        std::cout << study_json(source, study, inputs.scene, inputs.robot);
     } else {
         std::cout << study_summary(study, inputs.scene);
     }

@@ -41,8 +41,9 @@ void print_table(const std::vector<Capability>& sweeps, const Scenario& scenario
 
 void run(const SweepOptions& options) {
     const Inputs inputs = load_inputs(options.scene);
-    const CandidateSet candidates = generate_candidates(
-        inputs.scene.nominal, candidate_options(options.scene, inputs));
+    const CandidateOptions candidate_settings = candidate_options(options.scene, inputs);
+    const CandidateSet candidates =
+        generate_candidates(inputs.scene.nominal, candidate_settings);
     const CameraIntrinsics camera = camera_preset(inputs.robot, options.camera);
     VisibilityOptions visibility;
     visibility.backend = backend_named(options.backend);
@@ -65,7 +66,11 @@ void run(const SweepOptions& options) {
                                                     inputs.scene.scenario));
     }
     if (options.scene.json) {
-        emit(options.scene, sweep_json(sweeps, inputs.scene.scenario, seconds));
+        Provenance source =
+            provenance("sweep", options.scene, inputs, &candidate_settings);
+        source.add_option("sensor", options.sensor);
+        source.add_option("camera", options.camera);
+        emit(options.scene, sweep_json(source, sweeps, inputs.scene.scenario, seconds));
         return;
     }
     std::int64_t rays = 0;

@@ -4,10 +4,11 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config git zlib1g-dev libssl-dev
   libembree-dev libeigen3-dev libassimp-dev
   libgtest-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  python3 python3-jsonschema
 )
 
 missing=()

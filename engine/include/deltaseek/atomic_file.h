@@ -8,15 +8,20 @@ namespace deltaseek {
 
 // Writes `content` to `path` through a temporary file in the same folder and a
 // rename, so a reader never sees half a file and a failed run leaves nothing.
-// Throws InputError naming the path when the folder is missing or not writable.
+// Throws InputError naming the path when the folder is missing or not writable, or
+// when `path` is a folder.
 void write_file_atomically(const std::string& path, const std::string& content);
 
-// Named file contents, written together into one folder.
+// Named file contents, written together into one folder. Names are relative paths
+// ("study.json", "meshes/wall.ply") without "..".
 using FileSet = std::vector<std::pair<std::string, std::string>>;
 
-// Writes every file into a fresh temporary folder beside `dir`, then swaps it into
-// place (an existing `dir` is replaced as a whole), so a failed run leaves `dir` as
-// it was. Throws InputError when the parent folder is missing or not writable.
+// Writes every file of `files` into `dir` (created when missing; its parent must
+// exist) and touches nothing else there: files of other names, a user's notes beside
+// a report, stay as they are. Every file is first written in full to a temporary
+// file beside its final name; only when all are written are they renamed into place,
+// so a failed run leaves `dir` as it was (and removes a `dir` it created). Throws
+// InputError naming the path that could not be written.
 void write_folder_atomically(const std::string& dir, const FileSet& files);
 
 }  // namespace deltaseek

@@ -4,6 +4,7 @@
 // Eigen; the ray tracer stays behind the kernels' pimpl.
 
 #include "deltaseek/atomic_file.h"
+#include "deltaseek/build_info.h"
 #include "deltaseek/candidate_poses.h"
 #include "deltaseek/capability.h"
 #include "deltaseek/drivable_distance.h"
@@ -20,6 +21,7 @@
 #include "deltaseek/occupancy_grid.h"
 #include "deltaseek/path_statistics.h"
 #include "deltaseek/pose.h"
+#include "deltaseek/provenance.h"
 #include "deltaseek/reports.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/scenario.h"

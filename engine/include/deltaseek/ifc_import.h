@@ -76,4 +76,7 @@ std::vector<Element> load_overlay(const std::string& path);
 // never share a file.
 std::string mesh_file_stem(const std::string& id);
 
+// The IFC reader deltaseek was linked with ("assimp 5.2.5"), for --version.
+std::string ifc_reader_version();
+
 }  // namespace deltaseek

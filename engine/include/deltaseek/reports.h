@@ -7,42 +7,49 @@
 #include "deltaseek/candidate_poses.h"
 #include "deltaseek/capability.h"
 #include "deltaseek/envelope.h"
+#include "deltaseek/provenance.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/sensor_poses.h"
 #include "deltaseek/study.h"
 
 namespace deltaseek {
 
+// The schema_version of every JSON document below (docs/schemas/).
+inline constexpr int kJsonSchemaVersion = 1;
+
 // JSON documents of the command-line contract (README "Usage"), two-space
 // indented, numbers rounded to fixed decimals so the bytes do not depend on
-// anything but the inputs.
-std::string poses_json(const CandidateSet& candidates, const Robot& robot,
-                       const std::vector<SensorPose>& chassis,
+// anything but the inputs. Each starts with "schema_version", "deltaseek" (version
+// and commit), "command" and "inputs" (every file read with its SHA-256, and the
+// options that change results): see docs/schemas/.
+std::string poses_json(const Provenance& provenance, const CandidateSet& candidates,
+                       const Robot& robot, const std::vector<SensorPose>& chassis,
                        const std::vector<SensorPose>& wrist);
 
-std::string envelope_json(const EnvelopeReport& report);
+std::string envelope_json(const Provenance& provenance, const EnvelopeReport& report);
 
 // The capability sweep of one or both embodiments. With two, "sensor" is "both",
 // counts add up over the distinct poses of each and "per_sensor" holds each one.
-std::string sweep_json(const std::vector<Capability>& sweeps, const Scenario& scenario,
+std::string sweep_json(const Provenance& provenance,
+                       const std::vector<Capability>& sweeps, const Scenario& scenario,
                        double seconds);
 
 // The study document (README "deltaseek study"): per configuration and change the
 // route outcome, the exhaustive capability, medians, path statistics, envelope and
 // the routes. No timings, so the bytes depend on the inputs alone.
-std::string study_json(const StudyResult& study, const SceneBundle& bundle,
-                       const Robot& robot);
+std::string study_json(const Provenance& provenance, const StudyResult& study,
+                       const SceneBundle& bundle, const Robot& robot);
 
 // The terminal summary of a study: observed changes per configuration and class,
 // capability limits versus routing outcomes, distances and medians.
 std::string study_summary(const StudyResult& study, const SceneBundle& bundle);
 
-std::string paths_json(const PathStatistics& paths);
+std::string paths_json(const Provenance& provenance, const PathStatistics& paths);
 
 // Everything `deltaseek study --out DIR` writes: study.json, study.csv, study.md,
 // index.html and the SVG figures.
-FileSet study_files(const StudyResult& study, const SceneBundle& bundle,
-                    const Robot& robot);
+FileSet study_files(const Provenance& provenance, const StudyResult& study,
+                    const SceneBundle& bundle, const Robot& robot);
 
 // The pose x change V matrix as CSV: one row per pose (sensor, base x, y, yaw,
 // posture), one column per change, V to four decimals.

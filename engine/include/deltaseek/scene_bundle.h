@@ -3,6 +3,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -18,6 +19,12 @@ struct StudyDefaults {
     double budget = 25.0;                       // route budget, metres
 };
 
+// A file a bundle was read from, for the provenance of its results.
+struct SourceFile {
+    std::string role;  // "scene" (scene.yaml), "manifest", "scenario"
+    std::string path;
+};
+
 // A nominal scene, its change scenario, the actual scene, and where they came from.
 struct SceneBundle {
     std::string name;
@@ -25,7 +32,8 @@ struct SceneBundle {
     Scenario scenario;
     Scene actual;
     StudyDefaults defaults;
-    std::string robot_path;  // empty: the shipped default robot
+    std::string robot_path;           // empty: the shipped default robot
+    std::vector<SourceFile> sources;  // in reading order; mesh files are the elements'
 };
 
 // Reads a scene folder: DIR/scene.yaml names the manifest, the scenario, the robot

@@ -10,31 +10,104 @@
 #include "deltaseek/error.h"
 
 namespace deltaseek {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temporary_beside(const fs::path& target) {
+    return target.parent_path() /
+           ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+}
+
+// Writes `content` to `temporary` in full, or throws naming `target` (the file the
+// user asked for) with the system's reason.
+void write_whole(const fs::path& temporary, const fs::path& target,
+                 const std::string& content) {
+    errno = 0;
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) {
+        const int error = errno;
+        throw InputError(target.string(),
+                         "cannot write: " + std::string(error ? std::strerror(error)
+                                                              : "cannot create a file in "
+                                                                "its folder"));
+    }
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+        const int error = errno;
+        out.close();
+        std::error_code ec;
+        fs::remove(temporary, ec);
+        throw InputError(
+            target.string(),
+            "cannot write: " + std::string(error ? std::strerror(error) : "short write"));
+    }
+}
+
+void require_folder(const fs::path& folder, const std::string& what) {
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec)) {
+        throw InputError(what,
+                         "cannot write: folder '" + folder.string() + "' does not exist");
+    }
+}
+
+void require_not_folder(const fs::path& target) {
+    std::error_code ec;
+    if (fs::is_directory(target, ec)) {
+        throw InputError(target.string(), "cannot write: is a folder, expected a file");
+    }
+}
+
+// A relative name that stays inside the output folder.
+void require_inside(const std::string& dir, const std::string& name) {
+    const fs::path relative = fs::path(name).lexically_normal();
+    if (name.empty() || relative.is_absolute() || *relative.begin() == "..") {
+        throw InputError(dir,
+                         "cannot write '" + name + "': not a name inside the folder");
+    }
+}
+
+// Undoes a partly written folder: removes the temporaries, then the folders this
+// run created (deepest first), and only while they are empty.
+struct Staging {
+    std::vector<std::pair<fs::path, fs::path>> files;  // temporary, final
+    std::vector<fs::path> created_folders;
+
+    void roll_back() {
+        std::error_code ec;
+        for (const auto& file : files) fs::remove(file.first, ec);
+        for (auto it = created_folders.rbegin(); it != created_folders.rend(); ++it) {
+            fs::remove(*it, ec);  // fails, harmlessly, on a folder that is not empty
+        }
+    }
+
+    void create_folder(const fs::path& folder, const std::string& what) {
+        std::error_code ec;
+        if (fs::is_directory(folder, ec)) return;
+        if (fs::exists(folder, ec)) {
+            throw InputError(folder.string(), "cannot write: exists and is not a folder");
+        }
+        if (!fs::create_directory(folder, ec) || ec) {
+            throw InputError(
+                what, "cannot create folder '" + folder.string() + "': " + ec.message());
+        }
+        created_folders.push_back(folder);
+    }
+};
+
+}  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& content) {
-    namespace fs = std::filesystem;
     const fs::path target(path);
     const fs::path folder =
         target.has_parent_path() ? target.parent_path() : fs::path(".");
+    require_folder(folder, path);
+    require_not_folder(target);
+    const fs::path temporary = temporary_beside(folder / target.filename());
+    write_whole(temporary, target, content);
     std::error_code ec;
-    if (!fs::is_directory(folder, ec)) {
-        throw InputError(path,
-                         "cannot write: folder '" + folder.string() + "' does not exist");
-    }
-    const fs::path temporary =
-        folder / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            throw InputError(path, std::string("cannot write: ") + std::strerror(errno));
-        }
-        out.write(content.data(), static_cast<std::streamsize>(content.size()));
-        out.flush();
-        if (!out) {
-            fs::remove(temporary, ec);
-            throw InputError(path, "cannot write: short write");
-        }
-    }
     fs::rename(temporary, target, ec);
     if (ec) {
         fs::remove(temporary, ec);
@@ -43,44 +116,39 @@ void write_file_atomically(const std::string& path, const std::string& content) 
 }
 
 void write_folder_atomically(const std::string& dir, const FileSet& files) {
-    namespace fs = std::filesystem;
     const fs::path target = fs::path(dir).lexically_normal();
     const fs::path parent =
         target.has_parent_path() ? target.parent_path() : fs::path(".");
-    std::error_code ec;
-    if (!fs::is_directory(parent, ec)) {
-        throw InputError(dir,
-                         "cannot write: folder '" + parent.string() + "' does not exist");
-    }
-    if (fs::exists(target, ec) && !fs::is_directory(target, ec)) {
-        throw InputError(dir, "cannot write: exists and is not a folder");
-    }
-    const std::string suffix = std::to_string(::getpid());
-    const fs::path staging =
-        parent / ("." + target.filename().string() + ".new" + suffix);
-    const fs::path retired =
-        parent / ("." + target.filename().string() + ".old" + suffix);
-    fs::remove_all(staging, ec);
-    if (!fs::create_directory(staging, ec)) {
-        throw InputError(dir, "cannot write: " + ec.message());
-    }
+    require_folder(parent, dir);
+    for (const auto& file : files) require_inside(dir, file.first);
+
+    Staging staging;
     try {
+        staging.create_folder(target, dir);
         for (const auto& [name, content] : files) {
-            write_file_atomically((staging / name).string(), content);
+            const fs::path final_path = target / fs::path(name).lexically_normal();
+            fs::path folder = target;
+            for (const fs::path& part :
+                 final_path.parent_path().lexically_relative(target)) {
+                if (part == ".") continue;
+                folder /= part;
+                staging.create_folder(folder, dir);
+            }
+            require_not_folder(final_path);
+            const fs::path temporary = temporary_beside(final_path);
+            staging.files.emplace_back(temporary, final_path);
+            write_whole(temporary, final_path, content);
+        }
+        for (const auto& [temporary, final_path] : staging.files) {
+            std::error_code ec;
+            fs::rename(temporary, final_path, ec);
+            if (ec)
+                throw InputError(final_path.string(), "cannot write: " + ec.message());
         }
     } catch (...) {
-        fs::remove_all(staging, ec);
+        staging.roll_back();
         throw;
     }
-    const bool replacing = fs::exists(target, ec);
-    if (replacing) fs::rename(target, retired, ec);
-    if (!ec) fs::rename(staging, target, ec);
-    if (ec) {
-        if (replacing && !fs::exists(target)) fs::rename(retired, target);
-        fs::remove_all(staging);
-        throw InputError(dir, "cannot write: " + ec.message());
-    }
-    fs::remove_all(retired, ec);
 }
 
 }  // namespace deltaseek

@@ -409,4 +409,9 @@ IfcImportResult import_ifc(const std::string& path, const IfcImportOptions& opti
     return result;
 }
 
+std::string ifc_reader_version() {
+    return "assimp " + std::to_string(aiGetVersionMajor()) + "." +
+           std::to_string(aiGetVersionMinor()) + "." + std::to_string(aiGetVersionPatch());
+}
+
 }  // namespace deltaseek

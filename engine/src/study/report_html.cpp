@@ -12,6 +12,8 @@ constexpr char kStyle[] =
     R"(body { font-family: "DejaVu Sans", Verdana, Arial, sans-serif; color: #222;
   margin: 0; background: #f6f6f4; line-height: 1.45; }
 main { max-width: 1040px; margin: 0 auto; padding: 24px 32px 48px; background: #fff; }
+@media (max-width: 640px) { main { padding: 12px 10px 32px; } }
+.table-scroll { max-width: 100%; overflow-x: auto; -webkit-overflow-scrolling: touch; }
 h1 { font-size: 1.7em; margin-top: 0.3em; }
 h2 { font-size: 1.3em; margin-top: 1.8em; border-bottom: 1px solid #ddd; padding-bottom: 4px; }
 h3 { font-size: 1.08em; margin-top: 1.3em; }
@@ -103,7 +105,7 @@ std::string table_html(const std::vector<std::string>& lines) {
         if (i < right.size() && right[i]) open += " class=\"num\"";
         return open + ">" + inline_html(text) + "</" + tag + ">";
     };
-    std::string out = "<table>\n<thead><tr>";
+    std::string out = "<div class=\"table-scroll\">\n<table>\n<thead><tr>";
     for (std::size_t i = 0; i < header.size(); ++i) out += cell("th", i, header[i]);
     out += "</tr></thead>\n<tbody>\n";
     for (std::size_t r = body; r < lines.size(); ++r) {
@@ -112,7 +114,7 @@ std::string table_html(const std::vector<std::string>& lines) {
         for (std::size_t i = 0; i < cells.size(); ++i) out += cell("td", i, cells[i]);
         out += "</tr>\n";
     }
-    return out + "</tbody>\n</table>\n";
+    return out + "</tbody>\n</table>\n</div>\n";
 }
 
 // The Markdown subset study.md is written in: ATX headings, paragraphs, two-level

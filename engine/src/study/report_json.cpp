@@ -1,9 +1,11 @@
 #include "deltaseek/reports.h"
 
 #include <algorithm>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
+#include "deltaseek/build_info.h"
 #include "deltaseek/pose.h"
 #include "study/json_numbers.h"
 
@@ -115,14 +117,39 @@ json optional_number(const std::optional<double>& value, int digits) {
     return value ? json(rounded(*value, digits)) : json(nullptr);
 }
 
-}  // namespace
-
-std::string paths_json(const PathStatistics& paths) {
-    return paths_entry(paths).dump(2) + "\n";
+json option_value(const OptionValue& value) {
+    return std::visit([](const auto& v) { return json(v); }, value);
 }
 
-std::string study_json(const StudyResult& study, const SceneBundle& bundle,
-                       const Robot& robot) {
+// The header every JSON output starts with (docs/schemas/provenance.schema.json),
+// followed by the body's fields in their order.
+std::string document(const Provenance& provenance, const json& body) {
+    json doc;
+    doc["schema_version"] = kJsonSchemaVersion;
+    doc["deltaseek"] = {{"version", build_info().version},
+                        {"commit", build_info().commit}};
+    doc["command"] = provenance.command;
+    json files = json::array();
+    for (const InputFile& file : provenance.inputs) {
+        files.push_back(
+            {{"role", file.role}, {"path", file.path}, {"sha256", file.sha256}});
+    }
+    json options = json::object();
+    for (const auto& [name, value] : provenance.options)
+        options[name] = option_value(value);
+    doc["inputs"] = {{"files", std::move(files)}, {"options", std::move(options)}};
+    for (const auto& [key, value] : body.items()) doc[key] = value;
+    return doc.dump(2) + "\n";
+}
+
+}  // namespace
+
+std::string paths_json(const Provenance& provenance, const PathStatistics& paths) {
+    return document(provenance, paths_entry(paths));
+}
+
+std::string study_json(const Provenance& provenance, const StudyResult& study,
+                       const SceneBundle& bundle, const Robot& robot) {
     json doc;
     doc["scene"] = study.scene_name;
     json configurations = json::object();
@@ -176,10 +203,11 @@ std::string study_json(const StudyResult& study, const SceneBundle& bundle,
     doc["envelope"] = envelope_entry(study.envelope);
     doc["routes"] = std::move(routes);
     doc["budget_used_m"] = std::move(budget_used);
-    return doc.dump(2) + "\n";
+    return document(provenance, doc);
 }
 
-std::string sweep_json(const std::vector<Capability>& sweeps, const Scenario& scenario,
+std::string sweep_json(const Provenance& provenance,
+                       const std::vector<Capability>& sweeps, const Scenario& scenario,
                        double seconds) {
     json doc = sweep_entry(sweeps, scenario);
     if (sweeps.size() > 1) {
@@ -190,11 +218,11 @@ std::string sweep_json(const std::vector<Capability>& sweeps, const Scenario& sc
         doc["per_sensor"] = std::move(per_sensor);
     }
     doc["seconds"] = rounded(seconds, 6);
-    return doc.dump(2) + "\n";
+    return document(provenance, doc);
 }
 
-std::string poses_json(const CandidateSet& candidates, const Robot& robot,
-                       const std::vector<SensorPose>& chassis,
+std::string poses_json(const Provenance& provenance, const CandidateSet& candidates,
+                       const Robot& robot, const std::vector<SensorPose>& chassis,
                        const std::vector<SensorPose>& wrist) {
     json doc;
     doc["positions"] = candidates.positions.size();
@@ -207,11 +235,11 @@ std::string poses_json(const CandidateSet& candidates, const Robot& robot,
     for (const SensorPose& p : chassis) poses.push_back(pose_entry(p, candidates, robot));
     for (const SensorPose& p : wrist) poses.push_back(pose_entry(p, candidates, robot));
     doc["poses"] = std::move(poses);
-    return doc.dump(2) + "\n";
+    return document(provenance, doc);
 }
 
-std::string envelope_json(const EnvelopeReport& report) {
-    return envelope_entry(report).dump(2) + "\n";
+std::string envelope_json(const Provenance& provenance, const EnvelopeReport& report) {
+    return document(provenance, envelope_entry(report));
 }
 
 }  // namespace deltaseek

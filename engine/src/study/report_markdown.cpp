@@ -461,18 +461,27 @@ std::string study_markdown(const StudyResult& result, const SceneBundle& bundle,
            " wrist camera poses (" + std::to_string(robot.postures.size()) +
            " arm postures).\n\n";
 
+    // Each figure stands right after the results it illustrates; the long per-station
+    // route tables come last, so a reader sees every figure before them.
+    const std::vector<Figure> figures = study_figures(result, bundle, robot);
+    const auto figure = [&](const std::string& file_name) {
+        for (const Figure& f : figures) {
+            if (f.file_name == file_name) {
+                out += "![" + md(f.title) + "](" + f.file_name + ")\n\n";
+            }
+        }
+    };
     results_section(out, result);
+    figure("figure_room_map.svg");
     outcome_tables(out, result);
     capability_table(out, result, bundle);
+    figure("figure_pose_share.svg");
     medians_section(out, result);
-    paths_section(out, result);
+    figure("figure_distance.svg");
     envelope_section(out, result);
+    figure("figure_envelope.svg");
+    paths_section(out, result);
     routes_section(out, result, robot);
-
-    out += "## Figures\n\n";
-    for (const Figure& figure : study_figures(result, bundle, robot)) {
-        out += "![" + md(figure.title) + "](" + figure.file_name + ")\n\n";
-    }
     return out;
 }
 

@@ -3,10 +3,10 @@
 
 namespace deltaseek {
 
-FileSet study_files(const StudyResult& study, const SceneBundle& bundle,
-                    const Robot& robot) {
+FileSet study_files(const Provenance& provenance, const StudyResult& study,
+                    const SceneBundle& bundle, const Robot& robot) {
     FileSet files;
-    files.emplace_back("study.json", study_json(study, bundle, robot));
+    files.emplace_back("study.json", study_json(provenance, study, bundle, robot));
     files.emplace_back("study.csv", study_csv(study, bundle, robot));
     files.emplace_back("study.md", study_markdown(study, bundle, robot));
     files.emplace_back("index.html", study_html(study, bundle, robot));

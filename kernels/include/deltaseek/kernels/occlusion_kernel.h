@@ -75,4 +75,7 @@ class OcclusionKernel {
     std::unique_ptr<Impl> impl_;
 };
 
+// The version of the ray tracer the kernels were built against ("3.13.5").
+const char* ray_tracer_version() noexcept;
+
 }  // namespace deltaseek::kernels

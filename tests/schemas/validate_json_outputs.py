@@ -1,0 +1,79 @@
+#!/usr/bin/env python3
+"""Validates every JSON output of the deltaseek CLI against docs/schemas/.
+
+Usage: validate_json_outputs.py DELTASEEK_BINARY SCHEMA_DIR [WORK_DIR]
+
+Runs poses, envelope, sweep (both sensors and one), paths and study (stdout and
+study.json of --out) on the shipped scene, and checks each document against its
+schema, header included. Exits 1 on the first document that does not validate,
+printing where and why.
+"""
+import json
+import pathlib
+import subprocess
+import sys
+import tempfile
+
+import jsonschema
+
+
+def load_schemas(schema_dir):
+    store = {}
+    for path in sorted(schema_dir.glob("*.schema.json")):
+        schema = json.loads(path.read_text())
+        jsonschema.Draft202012Validator.check_schema(schema)
+        store[schema["$id"]] = schema
+    return store
+
+
+def validator_for(store, name):
+    schema = store[name]
+    resolver = jsonschema.RefResolver(base_uri="", referrer=schema, store=store)
+    return jsonschema.Draft202012Validator(schema, resolver=resolver)
+
+
+def run(binary, args):
+    result = subprocess.run([binary, *args], capture_output=True, text=True, timeout=600)
+    if result.returncode != 0:
+        sys.exit(f"deltaseek {' '.join(args)}: exit {result.returncode}: {result.stderr}")
+    return json.loads(result.stdout)
+
+
+def check(store, name, document, what):
+    errors = sorted(validator_for(store, name).iter_errors(document), key=lambda e: e.path)
+    for error in errors[:5]:
+        where = "/".join(str(p) for p in error.absolute_path) or "(top)"
+        print(f"{what}: {name}: at {where}: {error.message}", file=sys.stderr)
+    if errors:
+        sys.exit(1)
+    print(f"ok  {what} against {name}")
+
+
+def main():
+    binary, schema_dir = sys.argv[1], pathlib.Path(sys.argv[2])
+    store = load_schemas(schema_dir)
+    cases = [
+        ("poses.schema.json", ["poses", "--json"]),
+        ("envelope.schema.json", ["envelope", "--json"]),
+        ("sweep.schema.json", ["sweep", "--json"]),
+        ("sweep.schema.json", ["sweep", "--json", "--sensor", "chassis"]),
+        ("paths.schema.json", ["paths", "--json"]),
+        ("study.schema.json", ["study", "--json", "--quiet"]),
+    ]
+    for name, args in cases:
+        check(store, name, run(binary, args), "deltaseek " + " ".join(args))
+    with tempfile.TemporaryDirectory() as work:
+        out = pathlib.Path(work) / "report"
+        run(binary, ["study", "--json", "--quiet", "--out", str(out)])
+        check(store, "study.schema.json", json.loads((out / "study.json").read_text()),
+              "study --out DIR: study.json")
+    # A schema must be able to fail: a document with its header removed does not pass.
+    broken = run(binary, ["paths", "--json"])
+    del broken["schema_version"]
+    if validator_for(store, "paths.schema.json").is_valid(broken):
+        sys.exit("paths.schema.json accepts a document without schema_version")
+    print("ok  a document without its header is rejected")
+
+
+if __name__ == "__main__":
+    main()
