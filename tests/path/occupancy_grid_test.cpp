@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "deltaseek/error.h"
 #include "deltaseek/footprint.h"
 #include "deltaseek/manifest.h"
 #include "test_elements.h"
@@ -103,6 +104,27 @@ TEST(OccupancyGrid, BadInputThrows) {
         EXPECT_NE(what.find("5 cells"), std::string::npos) << what;
         EXPECT_NE(what.find("6 expected"), std::string::npos) << what;
     }
+}
+
+// A scene 1.8e6 m wide would need 3e15 cells at 0.06 m: refused before any allocation,
+// with the estimate, the limit and the span.
+TEST(OccupancyGrid, RefusesAGridBeyondTheCellLimit) {
+    Scene scene;
+    scene.path = "far.yaml";
+    scene.elements.push_back(box_element("a", {-9e5, 0.0, 0.5}, {1.0, 1.0, 1.0}));
+    scene.elements.push_back(box_element("b", {9e5, 0.0, 0.5}, {1.0, 1.0, 1.0}));
+    try {
+        OccupancyGrid grid(scene);
+        FAIL() << "built a grid of " << grid.rows() << " x " << grid.cols();
+    } catch (const InputError& error) {
+        EXPECT_EQ(std::string(error.what()),
+                  "far.yaml: the occupancy grid would have 1.02e+09 cells (limit 5e+07): "
+                  "the scene spans 1.8e+06 m x 2 m at 0.06 m a cell");
+    }
+    // The same two elements 100 m apart are fine.
+    scene.elements[0].pose.xyz.x() = -50.0;
+    scene.elements[1].pose.xyz.x() = 50.0;
+    EXPECT_GT(OccupancyGrid(scene).cols(), 1600);
 }
 
 // Independent check: every cell against every blocking element, no bounding boxes.

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "deltaseek/error.h"
 #include "deltaseek/footprint.h"
 #include "deltaseek/scene_bundle.h"
 #include "deltaseek/sensor_poses.h"
@@ -23,6 +24,38 @@ CandidateOptions hall_b_options() {
     options.room = hall_b().defaults.room;
     options.start_hint = *hall_b().defaults.start;
     return options;
+}
+
+// Hall B at 1 mm spacing would test 1.7e8 grid points; 16 headings on 1e5 positions
+// would be 1.6e6 poses, 10^6 headings on its ~80 positions 8e7: refused before any
+// allocation.
+TEST(CandidatePoses, RefusesGridsAndPoseSetsBeyondTheLimits) {
+    CandidateOptions options = hall_b_options();
+    options.spacing = 0.001;
+    try {
+        generate_candidates(hall_b().nominal, options);
+        FAIL() << "accepted 1 mm spacing";
+    } catch (const InputError& error) {
+        const std::string what = error.what();
+        EXPECT_EQ(
+            what.rfind(hall_b().nominal.path + ": the candidate grid would have ", 0), 0u)
+            << what;
+        EXPECT_NE(what.find("positions (limit 1e+07): the scene spans"),
+                  std::string::npos)
+            << what;
+        EXPECT_NE(what.find("at spacing 0.001 m"), std::string::npos) << what;
+    }
+    options = hall_b_options();
+    options.yaws = 1000000;
+    try {
+        generate_candidates(hall_b().nominal, options);
+        FAIL() << "accepted 1e6 headings";
+    } catch (const InputError& error) {
+        const std::string what = error.what();
+        EXPECT_NE(what.find("the candidate set would have "), std::string::npos) << what;
+        EXPECT_NE(what.find("poses (limit 1e+07): "), std::string::npos) << what;
+        EXPECT_NE(what.find(" positions x 1000000 headings"), std::string::npos) << what;
+    }
 }
 
 TEST(CandidatePoses, HallBReferenceCounts) {

@@ -126,9 +126,98 @@ INSTANTIATE_TEST_SUITE_P(
             "geometry: {type: box, size: [1, 1, 1]}\n  - id: a\n    pose: {xyz: [0, 0, "
             "0]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
             6, "duplicate element id 'a'"},
+        BadManifest{"dup_schema", "schema_version: 1\nelements: []\nschema_version: 2\n",
+                    3, "duplicate key 'schema_version' (first at line 1)"},
+        BadManifest{
+            "dup_pose",
+            "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, 0]}\n    "
+            "geometry: {type: box, size: [1, 1, 1]}\n    pose: {xyz: [5, 0, 0]}\n",
+            6, "duplicate key 'pose' (first at line 4)"},
+        BadManifest{"dup_flow",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, 0], "
+                    "xyz: [1, 1, 1]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
+                    4, "duplicate key 'xyz'"},
+        BadManifest{"dup_quoted", "schema_version: 1\n\"elements\": []\nelements: []\n",
+                    3, "duplicate key 'elements' (first at line 2)"},
+        BadManifest{"two_documents",
+                    "schema_version: 1\nelements: []\n---\nschema_version: 1\n", 3,
+                    "a second YAML document"},
+        BadManifest{"empty", "", 1, "empty file"},
+        BadManifest{"overflow",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [1e400, 0, "
+                    "0]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
+                    4, "'xyz'[0] = 1e400 overflows a double"},
+        BadManifest{"overflow_neg",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, "
+                    "-1.8e308, 0]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
+                    4, "'xyz'[1] = -1.8e308 overflows a double"},
+        BadManifest{"underflow",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, "
+                    "1e-400]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
+                    4, "'xyz'[2] = 1e-400 is too small for a double"},
+        BadManifest{"inf",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, "
+                    "-.inf]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
+                    4, "must be a finite number"},
+        BadManifest{"far",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: "
+                    "[123456789012, 0, 0]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
+                    4, "'xyz'[0] = 123456789012 is outside [-1e+06, 1e+06] m"},
+        BadManifest{"far_exact",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, "
+                    "9007199254740993, 0]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
+                    4, "'xyz'[1] = 9007199254740993 is outside"},
+        BadManifest{"tiny_size",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, "
+                    "0]}\n    geometry: {type: box, size: [1e-308, 1, 1]}\n",
+                    5, "'size'[0] = 1e-308 is outside [1e-06, 1e+06] m"},
+        BadManifest{"huge_size",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, "
+                    "0]}\n    geometry: {type: box, size: [1, 2e6, 1]}\n",
+                    5, "'size'[1] = 2e6 is outside"},
+        BadManifest{"rpy_degrees",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, 0], "
+                    "rpy: [0, 0, 90]}\n    geometry: {type: box, size: [1, 1, 1]}\n",
+                    4, "'rpy'[2] = 90 is outside [-12.5664, 12.5664] rad"},
+        BadManifest{"radius",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, "
+                    "0]}\n    geometry: {type: sphere,\n      radius: 1e-9}\n",
+                    6, "'radius' = 1e-9 is outside"},
+        BadManifest{"rgba",
+                    "schema_version: 1\nelements:\n  - id: a\n    pose: {xyz: [0, 0, "
+                    "0]}\n    geometry: {type: box, size: [1, 1, 1]}\n    material: "
+                    "{rgba: [1, 0, 0, 255]}\n",
+                    6, "'rgba'[3] = 255 is outside [0, 1]"},
+        BadManifest{
+            "int_overflow",
+            "schema_version: 1\nsource:\n  skipped_degenerate_products: 1e12\nelements: "
+            "[]\n",
+            3,
+            "'skipped_degenerate_products' = 1e12 is outside [-2147483648, 2147483647]"},
+        BadManifest{"schema_huge", "schema_version: 9007199254740993\nelements: []\n", 1,
+                    "'schema_version' = 9007199254740993 is outside"},
+        BadManifest{"room_far",
+                    "schema_version: 1\nsource:\n  room: {bounds: [0, 0, 1e7, 1], "
+                    "z_range: [0, 3]}\nelements: []\n",
+                    3, "'bounds'[2] = 1e7 is outside"},
         BadManifest{"elements_map", "schema_version: 1\nelements: {a: 1}\n", 2,
                     "'elements' must be a list"}),
     [](const auto& info) { return std::string(info.param.name); });
+
+// yaml-cpp's parser recurses once per level: 10,000 levels are refused before it runs.
+TEST(Manifest, DeepNestingIsALocatedError) {
+    for (const char open : {'[', '{'}) {
+        const std::string path = test::write_temp_file(
+            std::string("deep") + open + ".yaml",
+            "schema_version: 1\nelements: []\nx: " + std::string(10000, open) + "\n");
+        try {
+            load_manifest(path);
+            FAIL() << "accepted 10,000 levels of " << open;
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()), path + ":3: nested deeper than 64 levels");
+        }
+    }
+}
 
 TEST(Manifest, MissingFile) {
     try {

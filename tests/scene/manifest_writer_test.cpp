@@ -68,6 +68,29 @@ TEST(ManifestWriter, RoundTripsThroughTheReader) {
               std::filesystem::path(path).parent_path() / "meshes/mesh_one.ply");
 }
 
+// Whatever the reader accepted reads back bit for bit: the shipped scene, and small
+// values that 9 decimals would round (1e-308 used to come out as 0.0).
+TEST(ManifestWriter, WhatTheReaderAcceptedReadsBackExactly) {
+    Scene s = load_manifest(test::hall_b_dir() + "/nominal.yaml");
+    Element& small = s.elements.front();
+    small.geometry.size = {1.234567e-6, 2.5e-5, 7.77777777777e-4};
+    small.pose.rpy = {1e-12, -3.3e-10, 0.0};
+    const std::string path = test::write_temp_file("writer/exact.yaml", "");
+    write_manifest(s, path);
+    const Scene back = load_manifest(path);
+    ASSERT_EQ(back.elements.size(), s.elements.size());
+    for (std::size_t i = 0; i < s.elements.size(); ++i) {
+        EXPECT_EQ(back.elements[i].pose.xyz, s.elements[i].pose.xyz) << i;
+        EXPECT_EQ(back.elements[i].pose.rpy, s.elements[i].pose.rpy) << i;
+        EXPECT_EQ(back.elements[i].geometry.size, s.elements[i].geometry.size) << i;
+        EXPECT_EQ(back.elements[i].rgba, s.elements[i].rgba) << i;
+    }
+    const std::string text = manifest_yaml(s);
+    EXPECT_NE(text.find("- 1.234567e-06\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("- 0.000025\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("- -3.3e-10\n"), std::string::npos) << text;
+}
+
 TEST(ManifestWriter, WritesTheReferenceLayout) {
     const std::string text = manifest_yaml(sample_scene());
     EXPECT_EQ(text.rfind("schema_version: 1\nsource:\n  type: ifc\n", 0), 0u) << text;

@@ -171,6 +171,43 @@ INSTANTIATE_TEST_SUITE_P(
                     " element:\n      id: wall\n      pose: {xyz: [0, 0, 0]}\n      "
                     "geometry: {type: box, size: [1, 1, 1]}\n",
                     3, "already in the nominal scene"},
+        BadScenario{
+            "far_element",
+            "scenario: {id: x}\ndeviations:\n  - id: c\n    type: unexpected\n    "
+            "element:\n      id: crate\n      pose: {xyz: [123456789012, 0, 0]}\n      "
+            "geometry: {type: box, size: [1, 1, 1]}\n",
+            7, "element 'crate': 'xyz'[0] = 123456789012 is outside [-1e+06, 1e+06] m"},
+        BadScenario{"far_translation",
+                    "scenario: {id: x}\ndeviations:\n  - {id: c, type: displaced, "
+                    "target: wall, translation: [0, 1e7, 0]}\n",
+                    3, "'translation'[1] = 1e7 is outside"},
+        BadScenario{"moved_beyond",
+                    "scenario: {id: x}\ndeviations:\n  - {id: c, type: displaced, "
+                    "target: column, translation: [999999, 0, 0]}\n",
+                    3, "moves 'column' beyond 1e6 m"},
+        BadScenario{"rotation_degrees",
+                    "scenario: {id: x}\ndeviations:\n  - {id: c, type: rotated, target: "
+                    "wall, rotation: [0, 0, 45]}\n",
+                    3, "'rotation'[2] = 45 is outside"},
+        BadScenario{"scale_huge",
+                    "scenario: {id: x}\ndeviations:\n  - {id: c, type: resized, target: "
+                    "wall, scale_factors: [1e7, 1, 1]}\n",
+                    3,
+                    "scale_factors make 'wall' smaller than 1e-6 m or larger than 1e6 m"},
+        BadScenario{"scale_tiny",
+                    "scenario: {id: x}\ndeviations:\n  - {id: c, type: resized, target: "
+                    "wall, scale_factors: [1, 1e-300, 1]}\n",
+                    3, "scale_factors make 'wall'"},
+        BadScenario{"seed_huge", "scenario: {id: x, seed: 1e30}\ndeviations: []\n", 1,
+                    "'seed' = 1e30 is outside"},
+        BadScenario{"dup_target",
+                    "scenario: {id: x}\ndeviations:\n  - id: c\n    type: displaced\n    "
+                    "target: wall\n    translation: [1, 0, 0]\n    target: column\n",
+                    7, "duplicate key 'target' (first at line 5)"},
+        BadScenario{"overflow",
+                    "scenario: {id: x}\ndeviations:\n  - {id: c, type: displaced, "
+                    "target: wall, translation: [0, 0, 1e400]}\n",
+                    3, "overflows a double"},
         BadScenario{"syntax", "scenario: {id: x\ndeviations: []\n", 2,
                     "YAML syntax error"}),
     [](const auto& info) { return std::string(info.param.name); });

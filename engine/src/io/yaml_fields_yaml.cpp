@@ -1,11 +1,93 @@
 #include "io/yaml_fields_yaml.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
+#include <unordered_map>
+
+#include <yaml-cpp/eventhandler.h>
 
 namespace deltaseek::yaml {
+
+namespace {
+
+int line_of_mark(const YAML::Mark& mark) { return mark.line >= 0 ? mark.line + 1 : 1; }
+
+// Walks the parser's events once before the node tree is built: yaml-cpp keeps one of
+// two equal keys without a word, and its parser recurses once per nesting level.
+class StructureCheck : public YAML::EventHandler {
+  public:
+    explicit StructureCheck(std::string path) : path_(std::move(path)) {}
+
+    void OnDocumentStart(const YAML::Mark& mark) override {
+        if (++documents_ > 1) {
+            throw InputError(path_, line_of_mark(mark),
+                             "a second YAML document; a deltaseek file holds one");
+        }
+    }
+    void OnDocumentEnd() override {}
+    void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, "~"); }
+    void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, {}); }
+    void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  const std::string& value) override {
+        node(mark, value);
+    }
+    void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                         YAML::EmitterStyle::value) override {
+        node(mark, {});
+        open(mark, false);
+    }
+    void OnSequenceEnd() override { frames_.pop_back(); }
+    void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                    YAML::EmitterStyle::value) override {
+        node(mark, {});
+        open(mark, true);
+    }
+    void OnMapEnd() override { frames_.pop_back(); }
+
+  private:
+    struct Frame {
+        bool is_map = false;
+        bool next_is_key = true;
+        std::unordered_map<std::string, int> key_lines;
+    };
+
+    void open(const YAML::Mark& mark, bool is_map) {
+        if (static_cast<int>(frames_.size()) >= kMaxNesting) {
+            throw InputError(
+                path_, line_of_mark(mark),
+                "nested deeper than " + std::to_string(kMaxNesting) + " levels");
+        }
+        frames_.push_back({is_map, true, {}});
+    }
+
+    // A node starts; in a map every other node is a key. `key` is the scalar text
+    // (absent for a list, map or alias used as a key: those are not compared).
+    void node(const YAML::Mark& mark, const std::optional<std::string>& key) {
+        if (frames_.empty() || !frames_.back().is_map) return;
+        Frame& frame = frames_.back();
+        const bool is_key = frame.next_is_key;
+        frame.next_is_key = !frame.next_is_key;
+        if (!is_key || !key) return;
+        const int line = line_of_mark(mark);
+        if (const auto [it, inserted] = frame.key_lines.emplace(*key, line); !inserted) {
+            throw InputError(path_, line,
+                             "duplicate key '" + *key + "' (first at line " +
+                                 std::to_string(it->second) + ")");
+        }
+    }
+
+    std::string path_;
+    int documents_ = 0;
+    std::vector<Frame> frames_;
+};
+
+}  // namespace
 
 YAML::Node load_file(const std::string& path) {
     std::error_code ec;
@@ -18,9 +100,16 @@ YAML::Node load_file(const std::string& path) {
     std::stringstream text;
     text << in.rdbuf();
     try {
+        {
+            std::istringstream events(text.str());
+            YAML::Parser parser(events);
+            StructureCheck check(path);
+            while (parser.HandleNextDocument(check)) {
+            }
+        }
         YAML::Node root = YAML::Load(text.str());
         if (!root.IsMap()) {
-            throw InputError(path, root.IsNull() ? 0 : Fields::line_of(root),
+            throw InputError(path, root.IsNull() ? 1 : Fields::line_of(root),
                              root.IsNull() ? "empty file, expected a YAML map"
                                            : "expected a YAML map at the top level");
         }
@@ -101,14 +190,52 @@ std::string Fields::string_or(const std::string& key, const std::string& fallbac
 
 double Fields::to_number(const YAML::Node& value, const std::string& what) const {
     if (!value.IsScalar()) fail_at(value, what + " must be a number");
+    const std::string& text = value.Scalar();
     double number = 0.0;
     try {
         number = value.as<double>();
     } catch (const YAML::Exception&) {
-        fail_at(value, what + " must be a number, got '" + value.Scalar() + "'");
+        errno = 0;
+        const double parsed = std::strtod(text.c_str(), nullptr);
+        if (errno == ERANGE && std::abs(parsed) > 1.0) {
+            fail_at(value, what + " = " + text + " overflows a double");
+        }
+        fail_at(value, what + " must be a number, got '" + text + "'");
     }
     if (!std::isfinite(number)) {
-        fail_at(value, what + " must be a finite number, got '" + value.Scalar() + "'");
+        fail_at(value, what + " must be a finite number, got '" + text + "'");
+    }
+    if (number == 0.0) {
+        // yaml-cpp reads 1e-400 as 0 without a word.
+        errno = 0;
+        char* end = nullptr;
+        std::strtod(text.c_str(), &end);
+        if (errno == ERANGE) {
+            fail_at(value,
+                    what + " = " + text + " is too small for a double (reads as 0)");
+        }
+    }
+    return number;
+}
+
+namespace {
+
+std::string short_number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", value);
+    return text;
+}
+
+}  // namespace
+
+double Fields::to_number_in(const YAML::Node& value, const std::string& what,
+                            const Range& range) const {
+    const double number = to_number(value, what);
+    if (number < range.lo || number > range.hi) {
+        const std::string unit = *range.unit ? std::string(" ") + range.unit : "";
+        fail_at(value, what + " = " + value.Scalar() + " is outside [" +
+                           short_number(range.lo) + ", " + short_number(range.hi) + "]" +
+                           unit);
     }
     return number;
 }
@@ -130,11 +257,26 @@ double Fields::positive(const std::string& key) const {
     return value;
 }
 
+double Fields::number_in(const std::string& key, const Range& range) const {
+    return to_number_in(required(key), "'" + key + "'", range);
+}
+
+double Fields::number_in_or(const std::string& key, const Range& range,
+                            double fallback) const {
+    return has(key) ? number_in(key, range) : fallback;
+}
+
 int Fields::integer(const std::string& key) const {
     YAML::Node child = required(key);
     const double value = to_number(child, "'" + key + "'");
     if (value != std::floor(value))
         fail_at(child, "'" + key + "' must be a whole number");
+    if (value < std::numeric_limits<int>::min() ||
+        value > std::numeric_limits<int>::max()) {
+        fail_at(child, "'" + key + "' = " + child.Scalar() + " is outside [" +
+                           std::to_string(std::numeric_limits<int>::min()) + ", " +
+                           std::to_string(std::numeric_limits<int>::max()) + "]");
+    }
     return static_cast<int>(value);
 }
 
@@ -159,6 +301,18 @@ Eigen::VectorXd Fields::numbers(const std::string& key, int count) const {
 
 Eigen::VectorXd Fields::numbers_of(const YAML::Node& value, int count,
                                    const std::string& what) const {
+    return numbers_of(value, count, what,
+                      Range{-std::numeric_limits<double>::infinity(),
+                            std::numeric_limits<double>::infinity(), ""});
+}
+
+Eigen::VectorXd Fields::numbers_in(const std::string& key, int count,
+                                   const Range& range) const {
+    return numbers_of(required(key), count, "'" + key + "'", range);
+}
+
+Eigen::VectorXd Fields::numbers_of(const YAML::Node& value, int count,
+                                   const std::string& what, const Range& range) const {
     if (!value.IsSequence() || static_cast<int>(value.size()) != count) {
         const std::string got =
             value.IsSequence() ? std::to_string(value.size()) : std::string("no list");
@@ -166,7 +320,7 @@ Eigen::VectorXd Fields::numbers_of(const YAML::Node& value, int count,
     }
     Eigen::VectorXd values(count);
     for (int i = 0; i < count; ++i) {
-        values[i] = to_number(value[i], what + "[" + std::to_string(i) + "]");
+        values[i] = to_number_in(value[i], what + "[" + std::to_string(i) + "]", range);
     }
     return values;
 }
@@ -176,6 +330,15 @@ Eigen::Vector3d Fields::vector3(const std::string& key) const { return numbers(k
 Eigen::Vector3d Fields::vector3_or(const std::string& key,
                                    const Eigen::Vector3d& fallback) const {
     return has(key) ? vector3(key) : fallback;
+}
+
+Eigen::Vector3d Fields::vector3_in(const std::string& key, const Range& range) const {
+    return numbers_in(key, 3, range);
+}
+
+Eigen::Vector3d Fields::vector3_in_or(const std::string& key, const Range& range,
+                                      const Eigen::Vector3d& fallback) const {
+    return has(key) ? vector3_in(key, range) : fallback;
 }
 
 }  // namespace deltaseek::yaml

@@ -15,8 +15,32 @@
 
 namespace deltaseek::yaml {
 
-// Loads and parses a file; missing file and syntax errors become InputError.
+// Loads and parses a file; missing file, syntax errors, nesting deeper than
+// kMaxNesting, a second document and a mapping key given twice (yaml-cpp would keep
+// one of them silently) become InputError.
 YAML::Node load_file(const std::string& path);
+
+// deltaseek files nest 5 levels deep; yaml-cpp's parser recurses once per level.
+inline constexpr int kMaxNesting = 64;
+
+// The values a number may take, both ends included; `unit` follows it in messages.
+struct Range {
+    double lo;
+    double hi;
+    const char* unit;
+};
+
+// Scene coordinates: a building is far smaller than 1e6 m, and a grid over a scene
+// 1e6 m wide is already refused by its size bound, so larger values are mistakes.
+inline constexpr Range kCoordinate{-1e6, 1e6, "m"};
+// Sizes and lengths: 1 micrometre to 1e6 m. Below 1e-6 m an element is no obstacle
+// any sensor could see, and the manifest's 9 decimals would round it towards 0.
+inline constexpr Range kLength{1e-6, 1e6, "m"};
+// Angles: two turns either way; a larger value is more likely degrees than radians.
+inline constexpr Range kAngle{-4.0 * 3.14159265358979323846, 4.0 * 3.14159265358979323846,
+                              "rad"};
+// Colour channels.
+inline constexpr Range kUnit{0.0, 1.0, ""};
 
 class Fields {
   public:
@@ -41,6 +65,11 @@ class Fields {
     double number(const std::string& key) const;
     double number_or(const std::string& key, double fallback) const;
     double positive(const std::string& key) const;
+    // A number within `range`, else a located error giving the range.
+    double number_in(const std::string& key, const Range& range) const;
+    double number_in_or(const std::string& key, const Range& range,
+                        double fallback) const;
+    // A whole number that fits an int.
     int integer(const std::string& key) const;
     int integer_or(const std::string& key, int fallback) const;
     bool boolean_or(const std::string& key, bool fallback) const;
@@ -48,9 +77,17 @@ class Fields {
     // A list node of exactly `count` finite numbers; `what` names it in messages.
     Eigen::VectorXd numbers_of(const YAML::Node& value, int count,
                                const std::string& what) const;
+    // As numbers / numbers_of, each number within `range`.
+    Eigen::VectorXd numbers_in(const std::string& key, int count,
+                               const Range& range) const;
+    Eigen::VectorXd numbers_of(const YAML::Node& value, int count,
+                               const std::string& what, const Range& range) const;
     Eigen::Vector3d vector3(const std::string& key) const;
     Eigen::Vector3d vector3_or(const std::string& key,
                                const Eigen::Vector3d& fallback) const;
+    Eigen::Vector3d vector3_in(const std::string& key, const Range& range) const;
+    Eigen::Vector3d vector3_in_or(const std::string& key, const Range& range,
+                                  const Eigen::Vector3d& fallback) const;
 
     // The schema_version every deltaseek file carries: version 1, the only one this
     // deltaseek reads. Absent: a located error when required, else 1.
@@ -61,6 +98,8 @@ class Fields {
 
   private:
     double to_number(const YAML::Node& value, const std::string& what) const;
+    double to_number_in(const YAML::Node& value, const std::string& what,
+                        const Range& range) const;
 
     std::string file_;
     YAML::Node node_;

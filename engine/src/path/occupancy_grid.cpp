@@ -2,15 +2,29 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "deltaseek/error.h"
 #include "deltaseek/footprint.h"
 
 namespace deltaseek {
 namespace {
+
+// The grid keeps a byte a cell, and every thread running Dijkstra keeps ~9 bytes a
+// cell of scratch, a stored field 4 to 8: at 5e7 cells that is 50 MB, 450 MB a
+// thread (under 11 GB with 24 threads). Hall B at 0.06 m has 4e4 cells, a storey
+// 300 m x 300 m 2.5e7.
+constexpr double kMaxCells = 5e7;
+
+std::string short_number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", value);
+    return text;
+}
 
 // Axis-aligned half extents of the element's inflated yaw rectangle, the shape
 // is_in_inflated_footprint tests; it bounds the cells worth testing.
@@ -49,8 +63,18 @@ OccupancyGrid::OccupancyGrid(const Scene& nominal, const OccupancyGridOptions& o
     lo.array() -= options.margin;
     hi.array() += options.margin;
     origin_ = lo;
-    cols_ = static_cast<int>(std::ceil((hi.x() - lo.x()) / resolution_)) + 1;
-    rows_ = static_cast<int>(std::ceil((hi.y() - lo.y()) / resolution_)) + 1;
+    const double cols = std::ceil((hi.x() - lo.x()) / resolution_) + 1.0;
+    const double rows = std::ceil((hi.y() - lo.y()) / resolution_) + 1.0;
+    if (!(cols * rows <= kMaxCells)) {
+        throw InputError(nominal.path.empty() ? std::string("scene") : nominal.path,
+                         "the occupancy grid would have " + short_number(cols * rows) +
+                             " cells (limit " + short_number(kMaxCells) +
+                             "): the scene spans " + short_number(hi.x() - lo.x()) +
+                             " m x " + short_number(hi.y() - lo.y()) + " m at " +
+                             short_number(resolution_) + " m a cell");
+    }
+    cols_ = static_cast<int>(cols);
+    rows_ = static_cast<int>(rows);
     occupied_.assign(static_cast<std::size_t>(rows_) * cols_, 0);
 
     for (const Element& element : nominal.elements) {

@@ -11,13 +11,14 @@ namespace {
 
 Eigen::Isometry3d parse_transform(const yaml::Fields& fields) {
     Pose pose;
-    pose.xyz = fields.vector3("xyz");
-    pose.rpy = fields.vector3_or("rpy", Eigen::Vector3d::Zero());
+    pose.xyz = fields.vector3_in("xyz", yaml::kCoordinate);
+    pose.rpy = fields.vector3_in_or("rpy", yaml::kAngle, Eigen::Vector3d::Zero());
     return isometry_from_pose(pose);
 }
 
-std::array<double, 6> six(const yaml::Fields& fields, const std::string& key) {
-    const Eigen::VectorXd values = fields.numbers(key, 6);
+std::array<double, 6> six(const yaml::Fields& fields, const std::string& key,
+                          const yaml::Range& range) {
+    const Eigen::VectorXd values = fields.numbers_in(key, 6, range);
     return {values[0], values[1], values[2], values[3], values[4], values[5]};
 }
 
@@ -25,9 +26,10 @@ CameraIntrinsics parse_intrinsics(const yaml::Fields& fields) {
     CameraIntrinsics camera;
     camera.hfov = fields.positive("hfov");
     camera.aspect = fields.positive("aspect");
-    camera.near = fields.positive("near");
-    camera.far = fields.positive("far");
+    camera.near = fields.number_in("near", yaml::kLength);
+    camera.far = fields.number_in("far", yaml::kLength);
     if (camera.hfov >= std::numbers::pi) fields.fail("hfov must be below pi rad");
+    if (camera.aspect > 1e6) fields.fail("aspect must be at most 1e6");
     if (camera.far <= camera.near) fields.fail("far must be beyond near");
     return camera;
 }
@@ -38,9 +40,13 @@ CameraIntrinsics parse_preset(const yaml::Fields& fields) {
     const double to_rad = std::numbers::pi / 180.0;
     camera.hfov = fields.positive("hfov_deg") * to_rad;
     const double vfov = fields.positive("vfov_deg") * to_rad;
+    if (camera.hfov >= std::numbers::pi || vfov >= std::numbers::pi) {
+        fields.fail("hfov_deg and vfov_deg must be below 180");
+    }
     camera.aspect = std::tan(0.5 * camera.hfov) / std::tan(0.5 * vfov);
-    camera.near = fields.positive("near");
-    camera.far = fields.positive("far");
+    camera.near = fields.number_in("near", yaml::kLength);
+    camera.far = fields.number_in("far", yaml::kLength);
+    if (camera.far <= camera.near) fields.fail("far must be beyond near");
     return camera;
 }
 
@@ -48,9 +54,9 @@ ArmDescription parse_arm(const yaml::Fields& fields) {
     ArmDescription arm;
     arm.model = fields.string("model");
     const yaml::Fields dh = fields.map("dh");
-    arm.dh.d = six(dh, "d");
-    arm.dh.a = six(dh, "a");
-    arm.dh.alpha = six(dh, "alpha");
+    arm.dh.d = six(dh, "d", yaml::kCoordinate);
+    arm.dh.a = six(dh, "a", yaml::kCoordinate);
+    arm.dh.alpha = six(dh, "alpha", yaml::kAngle);
     arm.platform_from_arm_base = parse_transform(fields.map("base_mount"));
     if (fields.has("base_link_from_dh_base")) {
         arm.arm_base_from_dh_base = parse_transform(fields.map("base_link_from_dh_base"));
@@ -61,12 +67,13 @@ ArmDescription parse_arm(const yaml::Fields& fields) {
         fields.fail_at(limits, "joint_limits needs 6 [lower, upper] pairs");
     }
     for (int j = 0; j < 6; ++j) {
-        const Eigen::VectorXd lu =
-            fields.numbers_of(limits[j], 2, "joint_limits[" + std::to_string(j) + "]");
+        const Eigen::VectorXd lu = fields.numbers_of(
+            limits[j], 2, "joint_limits[" + std::to_string(j) + "]", yaml::kAngle);
         if (lu[0] >= lu[1]) fields.fail_at(limits[j], "joint limit needs lower < upper");
         arm.joint_limits[j] = {lu[0], lu[1]};
     }
-    arm.min_camera_height = fields.number_or("min_camera_height", 0.25);
+    arm.min_camera_height =
+        fields.number_in_or("min_camera_height", yaml::kCoordinate, 0.25);
     return arm;
 }
 
@@ -106,9 +113,12 @@ Robot load_robot(const std::string& path) {
         platform.fail_at(platform.required("footprint_half_extents"),
                          "footprint_half_extents must be > 0");
     }
-    robot.circumscribed_radius = platform.has("circumscribed_radius")
-                                     ? platform.positive("circumscribed_radius")
-                                     : robot.footprint_half_extents.norm();
+    robot.footprint_half_extents =
+        platform.numbers_in("footprint_half_extents", 2, yaml::kLength);
+    robot.circumscribed_radius =
+        platform.has("circumscribed_radius")
+            ? platform.number_in("circumscribed_radius", yaml::kLength)
+            : robot.footprint_half_extents.norm();
     if (robot.circumscribed_radius < robot.footprint_half_extents.norm() - 1e-3) {
         platform.fail_at(platform.required("circumscribed_radius"),
                          "circumscribed_radius is smaller than the footprint's corner "
@@ -132,7 +142,7 @@ Robot load_robot(const std::string& path) {
     for (const yaml::Fields& item : root.list_of_maps("postures")) {
         Posture posture;
         posture.name = item.string("name");
-        posture.q = six(item, "q");
+        posture.q = six(item, "q", yaml::kAngle);
         for (int j = 0; j < 6; ++j) {
             const auto [lower, upper] = robot.arm.joint_limits[j];
             if (posture.q[j] < lower || posture.q[j] > upper) {

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
+#include "deltaseek/error.h"
 #include "deltaseek/footprint.h"
 
 namespace deltaseek {
@@ -13,6 +16,20 @@ namespace {
 
 // reference-model §4: grid bounds are inclusive within this tolerance.
 constexpr double kGridTolerance = 1e-9;
+
+// Bounds before allocation. Every grid point is tested against every blocking element,
+// and each pose costs 32 bytes here and ~700 downstream (a camera pose per sensor, 5
+// sensors x 128 bytes, and a count byte per target): 1e7 poses stay under 8 GB. Hall
+// B at 0.1 m and 16 headings has 1e5 poses; a 300 m x 300 m storey at 0.25 m has 1.4e6
+// grid points.
+constexpr double kMaxGridPoints = 1e7;
+constexpr double kMaxPoses = 1e7;
+
+std::string short_number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", value);
+    return text;
+}
 
 // The reference writes headings rounded to 1e-7 rad (1.5707963, 3.1415927).
 double round_heading(double yaw) { return std::round(yaw * 1e7) / 1e7; }
@@ -59,10 +76,22 @@ CandidateSet generate_candidates(const Scene& nominal, const CandidateOptions& o
     for (const Element& e : nominal.elements) {
         if (blocks_driving(e)) blocking.push_back(&e);
     }
-    const int nx = static_cast<int>(
-        std::floor((hi.x() - lo.x()) / options.spacing + kGridTolerance));
-    const int ny = static_cast<int>(
-        std::floor((hi.y() - lo.y()) / options.spacing + kGridTolerance));
+    const double steps_x =
+        std::floor((hi.x() - lo.x()) / options.spacing + kGridTolerance);
+    const double steps_y =
+        std::floor((hi.y() - lo.y()) / options.spacing + kGridTolerance);
+    const std::string file = nominal.path.empty() ? std::string("scene") : nominal.path;
+    if (!((steps_x + 1.0) * (steps_y + 1.0) <= kMaxGridPoints)) {
+        throw InputError(file, "the candidate grid would have " +
+                                   short_number((steps_x + 1.0) * (steps_y + 1.0)) +
+                                   " positions (limit " + short_number(kMaxGridPoints) +
+                                   "): the scene spans " + short_number(hi.x() - lo.x()) +
+                                   " m x " + short_number(hi.y() - lo.y()) +
+                                   " m at spacing " + short_number(options.spacing) +
+                                   " m");
+    }
+    const int nx = static_cast<int>(steps_x);
+    const int ny = static_cast<int>(steps_y);
     for (int i = 0; i <= nx; ++i) {
         for (int j = 0; j <= ny; ++j) {
             const Eigen::Vector2d p(lo.x() + i * options.spacing,
@@ -77,6 +106,14 @@ CandidateSet generate_candidates(const Scene& nominal, const CandidateOptions& o
         }
     }
 
+    const double poses = static_cast<double>(set.positions.size()) * options.yaws;
+    if (poses > kMaxPoses) {
+        throw InputError(file, "the candidate set would have " + short_number(poses) +
+                                   " poses (limit " + short_number(kMaxPoses) +
+                                   "): " + std::to_string(set.positions.size()) +
+                                   " positions x " + std::to_string(options.yaws) +
+                                   " headings");
+    }
     const std::vector<double> yaws = candidate_yaws(options.yaws);
     for (int p = 0; p < static_cast<int>(set.positions.size()); ++p) {
         for (int k = 0; k < static_cast<int>(yaws.size()); ++k) {

@@ -12,12 +12,12 @@ Geometry parse_geometry(const yaml::Fields& fields) {
         geometry.type = GeometryType::kBox;
     } else if (type == "cylinder") {
         geometry.type = GeometryType::kCylinder;
-        geometry.radius = fields.positive("radius");
-        geometry.length = fields.positive("length");
+        geometry.radius = fields.number_in("radius", yaml::kLength);
+        geometry.length = fields.number_in("length", yaml::kLength);
         return geometry;
     } else if (type == "sphere") {
         geometry.type = GeometryType::kSphere;
-        geometry.radius = fields.positive("radius");
+        geometry.radius = fields.number_in("radius", yaml::kLength);
         return geometry;
     } else if (type == "mesh") {
         geometry.type = GeometryType::kMesh;
@@ -40,6 +40,7 @@ Geometry parse_geometry(const yaml::Fields& fields) {
                                std::to_string(geometry.size[2]) + "]");
         }
     }
+    geometry.size = fields.vector3_in("size", yaml::kLength);
     return geometry;
 }
 
@@ -54,11 +55,12 @@ Element parse_element(const yaml::Fields& fields) {
     element.ifc_class = located.string_or("ifc_class", "");
     element.name = located.string_or("name", "");
     const yaml::Fields pose = located.map("pose");
-    element.pose.xyz = pose.vector3("xyz");
-    element.pose.rpy = pose.vector3_or("rpy", Eigen::Vector3d::Zero());
+    element.pose.xyz = pose.vector3_in("xyz", yaml::kCoordinate);
+    element.pose.rpy = pose.vector3_in_or("rpy", yaml::kAngle, Eigen::Vector3d::Zero());
     element.geometry = parse_geometry(located.map("geometry"));
     if (const auto material = located.optional_map("material")) {
-        if (material->has("rgba")) element.rgba = material->numbers("rgba", 4);
+        if (material->has("rgba"))
+            element.rgba = material->numbers_in("rgba", 4, yaml::kUnit);
     }
     element.is_static = located.boolean_or("static", true);
     element.collision = located.boolean_or("collision", true);

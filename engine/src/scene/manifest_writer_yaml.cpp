@@ -1,7 +1,9 @@
 #include "deltaseek/manifest_writer.h"
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include <yaml-cpp/yaml.h>
 
@@ -10,13 +12,21 @@
 namespace deltaseek {
 namespace {
 
-// 9 decimals, trailing zeros dropped but one kept: 1.275, 0.0, -1.586517708.
+// 9 decimals, trailing zeros dropped but one kept: 1.275, 0.0, -1.586517708. Values
+// a person wrote (at most 9 decimals) read back exactly. A computed value keeps the
+// reference layout's 9 decimals when it is at least 1e-3 in size (the rounding moves
+// it by at most 5e-10, a relative 5e-7); a smaller one is written in the shortest
+// form that reads back exactly, so no small size is rounded to 0.
 std::string number(double value) {
-    if (std::abs(value) < 5e-10) value = 0.0;
     char text[64];
     std::snprintf(text, sizeof text, "%.9f", value);
+    if (std::strtod(text, nullptr) != value && std::abs(value) < 1e-3) {
+        const auto end = std::to_chars(text, text + sizeof text, value).ptr;
+        return std::string(text, end);
+    }
     std::string s = text;
     while (s.size() > 2 && s.back() == '0' && s[s.size() - 2] != '.') s.pop_back();
+    if (s == "-0.0") s = "0.0";
     return s;
 }
 

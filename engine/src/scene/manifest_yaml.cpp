@@ -8,6 +8,10 @@
 namespace deltaseek {
 namespace {
 
+// The georeference offset an import subtracted: projected coordinates on Earth stay
+// within 1e8 m (its circumference is 4e7 m).
+constexpr yaml::Range kGeoreference{-1e8, 1e8, "m"};
+
 SceneSource parse_source(const yaml::Fields& fields) {
     SceneSource source;
     source.type = fields.string_or("type", "");
@@ -15,18 +19,27 @@ SceneSource parse_source(const yaml::Fields& fields) {
     source.ifc_schema = fields.string_or("ifc_schema", "");
     source.units = fields.string_or("units", "metre");
     source.geometry_approximation = fields.string_or("geometry_approximation", "");
-    source.origin_offset = fields.vector3_or("origin_offset", Eigen::Vector3d::Zero());
+    source.origin_offset =
+        fields.vector3_in_or("origin_offset", kGeoreference, Eigen::Vector3d::Zero());
     source.skipped_degenerate_products =
         fields.integer_or("skipped_degenerate_products", 0);
+    if (source.skipped_degenerate_products < 0) {
+        fields.fail_at(fields.required("skipped_degenerate_products"),
+                       "'skipped_degenerate_products' must be >= 0");
+    }
     source.notes = fields.string_or("notes", fields.string_or("fitout_note", ""));
     if (const auto room = fields.optional_map("room")) {
         SceneRoom r;
         r.id = room->string_or("id", "");
-        const Eigen::VectorXd bounds = room->numbers("bounds", 4);
-        const Eigen::VectorXd z = room->numbers("z_range", 2);
+        const Eigen::VectorXd bounds = room->numbers_in("bounds", 4, yaml::kCoordinate);
+        const Eigen::VectorXd z = room->numbers_in("z_range", 2, yaml::kCoordinate);
         for (int i = 0; i < 4; ++i) r.bounds[i] = bounds[i];
         r.z_range = {z[0], z[1]};
         r.parent_elements = room->integer_or("parent_elements", 0);
+        if (r.parent_elements < 0) {
+            room->fail_at(room->required("parent_elements"),
+                          "'parent_elements' must be >= 0");
+        }
         source.room = r;
     }
     return source;

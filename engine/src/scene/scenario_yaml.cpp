@@ -43,20 +43,38 @@ Change parse_change(const yaml::Fields& item, const Scene& nominal) {
             "target '" + change.target + "' is not an element of " +
                 (nominal.path.empty() ? std::string("the nominal scene") : nominal.path));
     }
+    const Element& target = *nominal.find(change.target);
     switch (change.type) {
-        case ChangeType::kDisplaced:
-            change.translation = fields.vector3("translation");
+        case ChangeType::kDisplaced: {
+            change.translation = fields.vector3_in("translation", yaml::kCoordinate);
+            const Eigen::Vector3d moved = target.pose.xyz + change.translation;
+            if (moved.cwiseAbs().maxCoeff() > yaml::kCoordinate.hi) {
+                fields.fail_at(
+                    fields.required("translation"),
+                    "moves '" + change.target + "' beyond 1e6 m from the origin");
+            }
             break;
+        }
         case ChangeType::kRotated:
-            change.rotation = fields.vector3("rotation");
+            change.rotation = fields.vector3_in("rotation", yaml::kAngle);
             break;
-        case ChangeType::kResized:
+        case ChangeType::kResized: {
             change.scale_factors = fields.vector3("scale_factors");
             if ((change.scale_factors.array() <= 0.0).any()) {
                 fields.fail_at(fields.required("scale_factors"),
                                "scale_factors must be 3 numbers > 0");
             }
+            // The resized element must stay within the sizes a manifest accepts.
+            const Eigen::Vector3d size =
+                target.box_size().cwiseProduct(change.scale_factors);
+            if (size.minCoeff() < yaml::kLength.lo ||
+                size.maxCoeff() > yaml::kLength.hi) {
+                fields.fail_at(fields.required("scale_factors"),
+                               "scale_factors make '" + change.target +
+                                   "' smaller than 1e-6 m or larger than 1e6 m");
+            }
             break;
+        }
         case ChangeType::kMissing:
         case ChangeType::kUnexpected:
             break;

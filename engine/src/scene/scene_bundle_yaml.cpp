@@ -57,14 +57,15 @@ SceneBundle load_scene_folder(const std::string& dir) {
     if (root.has("robot")) bundle.robot_path = relative("robot");
     if (const auto study = root.optional_map("study")) {
         if (study->has("room")) {
-            const Eigen::VectorXd room = study->numbers("room", 4);
+            const Eigen::VectorXd room = study->numbers_in("room", 4, yaml::kCoordinate);
             if (room[0] >= room[2] || room[1] >= room[3]) {
                 study->fail_at(study->required("room"), "room needs x0 < x1 and y0 < y1");
             }
             bundle.defaults.room =
                 std::array<double, 4>{room[0], room[1], room[2], room[3]};
         }
-        if (study->has("start")) bundle.defaults.start = study->numbers("start", 2);
+        if (study->has("start"))
+            bundle.defaults.start = study->numbers_in("start", 2, yaml::kCoordinate);
         if (study->has("budget")) bundle.defaults.budget = study->positive("budget");
     }
     return bundle;

@@ -20,6 +20,20 @@ constexpr double kMapMaxHeight = 820.0;
 constexpr double kMargin = 0.5;  // metres around the drawn content
 constexpr double kLegendWidth = 300.0;
 
+// The metre grid's step: 1, 2 or 5 m as the scale allows, then the next of 1, 2, 5 x
+// 10^k that keeps the grid to at most 100 lines a direction whatever the scene spans.
+double grid_step(double scale, double span) {
+    double step = scale >= 28.0 ? 1.0 : scale >= 14.0 ? 2.0 : 5.0;
+    if (!std::isfinite(span)) return step;
+    for (double decade = 1.0; span / step > 100.0; decade *= 10.0) {
+        for (const double mantissa : {1.0, 2.0, 5.0}) {
+            step = std::max(step, mantissa * decade);
+            if (span / step <= 100.0) break;
+        }
+    }
+    return step;
+}
+
 // Plan view: slabs are driven on and ceilings hang overhead, neither is an obstacle.
 bool is_outline_only(const Element& element) {
     return element.ifc_class == "IfcSlab" || element.ifc_class == "IfcCovering" ||
@@ -252,20 +266,23 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
 
     // Metre grid and tick labels.
     doc.begin_group("grid");
-    const double step = scale >= 28.0 ? 1.0 : scale >= 14.0 ? 2.0 : 5.0;
+    const double step = grid_step(scale, std::max(hi.x() - lo.x(), hi.y() - lo.y()));
     svg::Style grid;
     grid.stroke = "#ececec";
     grid.stroke_width = 0.8;
     svg::TextStyle tick;
     tick.size = 10.5;
     tick.anchor = "middle";
-    for (double x = std::ceil(lo.x() / step) * step; x <= hi.x() + 1e-9; x += step) {
+    // Counted in whole steps: x += step stands still once x is far beyond step.
+    for (double k = std::ceil(lo.x() / step); k * step <= hi.x() + 1e-9; k += 1.0) {
+        const double x = k * step;
         const double X = to_px(Point(x, 0.0)).x();
         doc.line(X, kMapTop, X, kMapTop + map_height, grid);
         doc.text(X, kMapTop + map_height + 15.0, svg::number(x, 0), tick);
     }
     tick.anchor = "end";
-    for (double y = std::ceil(lo.y() / step) * step; y <= hi.y() + 1e-9; y += step) {
+    for (double k = std::ceil(lo.y() / step); k * step <= hi.y() + 1e-9; k += 1.0) {
+        const double y = k * step;
         const double Y = to_px(Point(0.0, y)).y();
         doc.line(kMapLeft, Y, kMapLeft + map_width, Y, grid);
         doc.text(kMapLeft - 5.0, Y + 3.5, svg::number(y, 0), tick);
