@@ -92,7 +92,16 @@ TEST(OccupancyGrid, NearestCellRoundsAndOutsideIsOccupied) {
 }
 
 TEST(OccupancyGrid, BadInputThrows) {
-    EXPECT_THROW(OccupancyGrid(Scene{}), std::invalid_argument);
+    try {
+        Scene empty;
+        empty.path = "empty.yaml";
+        OccupancyGrid grid(empty);
+        FAIL() << "built a grid of no elements";
+    } catch (const InputError& error) {
+        EXPECT_STREQ(error.what(),
+                     "empty.yaml: the scene has no elements to build an occupancy grid "
+                     "from");
+    }
     Scene scene;
     scene.elements.push_back(box_element("cube", {0.0, 0.0, 0.5}, {1.0, 1.0, 1.0}));
     EXPECT_THROW(OccupancyGrid(scene, {.resolution = 0.0}), std::invalid_argument);
@@ -106,8 +115,8 @@ TEST(OccupancyGrid, BadInputThrows) {
     }
 }
 
-// A scene 1.8e6 m wide would need 3e15 cells at 0.06 m: refused before any allocation,
-// with the estimate, the limit and the span.
+// A scene 1.8e6 m by 4 m (1 m boxes, 1.5 m margins) would need 2e9 cells at 0.06 m:
+// refused before any allocation, with the estimate, the limit and the span.
 TEST(OccupancyGrid, RefusesAGridBeyondTheCellLimit) {
     Scene scene;
     scene.path = "far.yaml";
@@ -118,8 +127,8 @@ TEST(OccupancyGrid, RefusesAGridBeyondTheCellLimit) {
         FAIL() << "built a grid of " << grid.rows() << " x " << grid.cols();
     } catch (const InputError& error) {
         EXPECT_EQ(std::string(error.what()),
-                  "far.yaml: the occupancy grid would have 1.02e+09 cells (limit 5e+07): "
-                  "the scene spans 1.8e+06 m x 2 m at 0.06 m a cell");
+                  "far.yaml: the occupancy grid would have 2.04e+09 cells (limit 5e+07): "
+                  "the scene spans 1.8e+06 m x 4 m at 0.06 m a cell");
     }
     // The same two elements 100 m apart are fine.
     scene.elements[0].pose.xyz.x() = -50.0;

@@ -208,6 +208,10 @@ INSTANTIATE_TEST_SUITE_P(
                     "scenario: {id: x}\ndeviations:\n  - {id: c, type: displaced, "
                     "target: wall, translation: [0, 0, 1e400]}\n",
                     3, "overflows a double"},
+        BadScenario{"severity",
+                    "scenario: {id: x}\ndeviations:\n  - {id: c, type: missing, target: "
+                    "wall, severity: 80}\n",
+                    3, "'severity' = 80 is outside [0, 1]"},
         BadScenario{"syntax", "scenario: {id: x\ndeviations: []\n", 2,
                     "YAML syntax error"}),
     [](const auto& info) { return std::string(info.param.name); });

@@ -115,7 +115,7 @@ YAML::Node load_file(const std::string& path) {
         }
         return root;
     } catch (const YAML::Exception& e) {
-        throw InputError(path, e.mark.line + 1, "YAML syntax error: " + e.msg);
+        throw InputError(path, line_of_mark(e.mark), "YAML syntax error: " + e.msg);
     }
 }
 

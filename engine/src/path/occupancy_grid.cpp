@@ -42,7 +42,9 @@ Eigen::Vector2d inflated_footprint_half_extents(const Element& element,
 OccupancyGrid::OccupancyGrid(const Scene& nominal, const OccupancyGridOptions& options)
     : resolution_(options.resolution), inflation_(options.inflation) {
     if (nominal.elements.empty()) {
-        throw std::invalid_argument("OccupancyGrid: the scene has no elements");
+        // A manifest may list no elements; there is then nothing to drive around.
+        throw InputError(nominal.path.empty() ? std::string("scene") : nominal.path,
+                         "the scene has no elements to build an occupancy grid from");
     }
     if (!(options.resolution > 0.0) || !(options.margin >= 0.0) ||
         !(options.inflation >= 0.0)) {

@@ -129,6 +129,8 @@ Robot load_robot(const std::string& path) {
     robot.camera = parse_intrinsics(camera);
     if (const auto presets = camera.optional_map("presets")) {
         for (const auto& entry : presets->node()) {
+            if (!entry.first.IsScalar())
+                presets->fail_at(entry.first, "a preset's name must be text");
             const std::string name = entry.first.Scalar();
             if (!entry.second.IsMap())
                 presets->fail_at(entry.second, "preset '" + name + "' must be a map");

@@ -26,7 +26,7 @@ Change parse_change(const yaml::Fields& item, const Scene& nominal) {
     change.line = fields.line();
     change.type = parse_type(fields);
     change.observability_class = fields.string_or("class", "");
-    change.severity = fields.number_or("severity", 0.0);
+    change.severity = fields.number_in_or("severity", yaml::kUnit, 0.0);
     if (change.type == ChangeType::kUnexpected) {
         change.element = parse_element(fields.map("element"));
         change.target = change.element->id;
