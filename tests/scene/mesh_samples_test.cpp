@@ -1,5 +1,8 @@
 #include "deltaseek/mesh_samples.h"
 
+#include <stdexcept>
+#include <string>
+
 #include <gtest/gtest.h>
 
 namespace deltaseek {
@@ -44,6 +47,24 @@ TEST(MeshSamples, MinimumAndEmpty) {
     tiny.triangles = {{0, 1, 2}};
     EXPECT_EQ(sample_mesh_surface(tiny).points.cols(), 1);
     EXPECT_EQ(sample_mesh_surface(TriangleMesh{}).points.cols(), 0);
+}
+
+// A triangle 1e6 m on a side would get 8e12 samples: refused before allocating them.
+TEST(MeshSamples, RefusesMoreThanTheSampleLimit) {
+    TriangleMesh huge;
+    huge.vertices = {{0, 0, 0}, {1e6, 0, 0}, {0, 1e6, 0}};
+    huge.triangles = {{0, 1, 2}};
+    try {
+        sample_mesh_surface(huge);
+        FAIL() << "sampled a 5e11 m^2 triangle";
+    } catch (const std::length_error& error) {
+        EXPECT_STREQ(
+            error.what(),
+            "the mesh would get 8e+12 samples (limit 1e+06): its area is 5e+11 m^2");
+    }
+    // 250 m x 250 m at 16 a square metre stays within it.
+    huge.vertices = {{0, 0, 0}, {250, 0, 0}, {0, 250, 0}};
+    EXPECT_EQ(sample_mesh_surface(huge).points.cols(), 500000);
 }
 
 }  // namespace

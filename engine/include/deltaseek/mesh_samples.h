@@ -9,6 +9,9 @@ namespace deltaseek {
 // Samples per square metre of mesh surface. A 7.4 m x 2.55 m wall, both faces,
 // gets about 600; a 1.98 m x 2.06 m door about 130 (a box gets 54 in paper mode).
 inline constexpr double kMeshSamplesPerSquareMetre = 16.0;
+// At most this many samples on one mesh (about 100 MB with their copies): 6e4 m^2 of
+// surface at 16 a square metre, far beyond any building element.
+inline constexpr double kMaxMeshSamples = 1e6;
 
 struct MeshSampleOptions {
     double per_square_metre = kMeshSamplesPerSquareMetre;
@@ -32,7 +35,8 @@ struct MeshSamples {
 // occluder set (a wall's reveal can hide part of its face), so a caller tests
 // visibility of these samples against every mesh including the target's own,
 // with the usual end clearance (reference-model §5.4) keeping a sample from
-// hiding itself. Thread-safe.
+// hiding itself. Thread-safe. Throws std::length_error, giving the count and the
+// limit, when the total would exceed kMaxMeshSamples.
 MeshSamples sample_mesh_surface(const TriangleMesh& mesh,
                                 const MeshSampleOptions& options = {});
 

@@ -1,6 +1,8 @@
 #include "deltaseek/mesh_samples.h"
 
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -26,8 +28,16 @@ MeshSamples sample_mesh_surface(const TriangleMesh& mesh,
         samples.triangle.resize(0);
         return samples;
     }
-    const long total = std::max<long>(options.min_samples,
-                                      std::lround(total_area * options.per_square_metre));
+    const double estimate = total_area * options.per_square_metre;
+    if (!(estimate <= kMaxMeshSamples)) {  // before lround, which a huge area overflows
+        char text[160];
+        std::snprintf(
+            text, sizeof text,
+            "the mesh would get %.3g samples (limit %.3g): its area is %.3g m^2",
+            estimate, kMaxMeshSamples, total_area);
+        throw std::length_error(text);
+    }
+    const long total = std::max<long>(options.min_samples, std::lround(estimate));
     samples.points.resize(3, total);
     samples.normals.resize(3, total);
     samples.triangle.resize(total);

@@ -67,7 +67,13 @@ kernels::TargetSamples element_target_samples(const Element& element, int own_ge
         throw std::invalid_argument("element_target_samples: element '" + element.id +
                                     "' is a mesh and no mesh file was given");
     }
-    const MeshSamples mesh = sample_mesh_surface(world_mesh(element, *file));
+    MeshSamples mesh;
+    try {
+        mesh = sample_mesh_surface(world_mesh(element, *file));
+    } catch (const std::length_error& error) {
+        throw InputError(element.geometry.mesh_file,
+                         "element '" + element.id + "': " + error.what());
+    }
     if (mesh.points.cols() == 0) {  // V would be 0 / 0
         throw InputError(
             element.geometry.mesh_file,
