@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "deltaseek/error.h"
 #include "deltaseek/footprint.h"
 #include "deltaseek/manifest.h"
 #include "test_elements.h"
@@ -91,7 +92,16 @@ TEST(OccupancyGrid, NearestCellRoundsAndOutsideIsOccupied) {
 }
 
 TEST(OccupancyGrid, BadInputThrows) {
-    EXPECT_THROW(OccupancyGrid(Scene{}), std::invalid_argument);
+    try {
+        Scene empty;
+        empty.path = "empty.yaml";
+        OccupancyGrid grid(empty);
+        FAIL() << "built a grid of no elements";
+    } catch (const InputError& error) {
+        EXPECT_STREQ(error.what(),
+                     "empty.yaml: the scene has no elements to build an occupancy grid "
+                     "from");
+    }
     Scene scene;
     scene.elements.push_back(box_element("cube", {0.0, 0.0, 0.5}, {1.0, 1.0, 1.0}));
     EXPECT_THROW(OccupancyGrid(scene, {.resolution = 0.0}), std::invalid_argument);
@@ -103,6 +113,27 @@ TEST(OccupancyGrid, BadInputThrows) {
         EXPECT_NE(what.find("5 cells"), std::string::npos) << what;
         EXPECT_NE(what.find("6 expected"), std::string::npos) << what;
     }
+}
+
+// A scene 1.8e6 m by 4 m (1 m boxes, 1.5 m margins) would need 2e9 cells at 0.06 m:
+// refused before any allocation, with the estimate, the limit and the span.
+TEST(OccupancyGrid, RefusesAGridBeyondTheCellLimit) {
+    Scene scene;
+    scene.path = "far.yaml";
+    scene.elements.push_back(box_element("a", {-9e5, 0.0, 0.5}, {1.0, 1.0, 1.0}));
+    scene.elements.push_back(box_element("b", {9e5, 0.0, 0.5}, {1.0, 1.0, 1.0}));
+    try {
+        OccupancyGrid grid(scene);
+        FAIL() << "built a grid of " << grid.rows() << " x " << grid.cols();
+    } catch (const InputError& error) {
+        EXPECT_EQ(std::string(error.what()),
+                  "far.yaml: the occupancy grid would have 2.04e+09 cells (limit 5e+07): "
+                  "the scene spans 1.8e+06 m x 4 m at 0.06 m a cell");
+    }
+    // The same two elements 100 m apart are fine.
+    scene.elements[0].pose.xyz.x() = -50.0;
+    scene.elements[1].pose.xyz.x() = 50.0;
+    EXPECT_GT(OccupancyGrid(scene).cols(), 1600);
 }
 
 // Independent check: every cell against every blocking element, no bounding boxes.
