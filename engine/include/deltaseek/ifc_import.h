@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstddef>
 #include <functional>
 #include <optional>
 #include <string>
@@ -31,6 +32,12 @@ struct IfcImportOptions {
     std::vector<std::string> exclude_classes;  // e.g. "IfcStairFlight"
     std::string overlay;  // overlay file (load_overlay): elements added after clipping
     std::function<void(const std::string&)> progress;  // one line per step; may be empty
+    // assimp reads in a child process stopped after this many seconds (the
+    // reference building takes about half a second) ...
+    double assimp_timeout_s = 600.0;
+    // ... and allowed this much address space beyond what it inherits (RLIMIT_AS;
+    // 0: no limit; not applied under AddressSanitizer).
+    std::size_t assimp_address_space_bytes = std::size_t{4} << 30;
 };
 
 struct IfcImportResult {
@@ -49,9 +56,17 @@ struct IfcImportResult {
 // up, so the scene is in metres, z up. A product assimp cannot triangulate is
 // skipped with a warning and counted in source.skipped_degenerate_products.
 //
-// Throws InputError "FILE: what" when the file is missing, is not STEP text, is IFC4
-// or later (assimp reads IFC2X3 only), is truncated, holds no product with
-// geometry, or the room holds no element. Thread-safe (one assimp importer per call).
+// The STEP text is checked first (scan_ifc_step: sections, parentheses, references,
+// unique ids and GlobalIds); assimp then reads it in a child process (fork), which
+// sends back only the products' frames and triangles.
+//
+// Throws InputError "FILE:LINE: what" or "FILE: what" when the file is missing, is
+// not STEP text or not well-formed, is IFC4 or later (assimp reads IFC2X3 only), is
+// truncated, repeats a GlobalId, makes assimp crash ("assimp failed reading the
+// file (signal 11)"), run past the time or memory limit, or return coordinates
+// that are not finite or beyond 1e8 m, holds no product with geometry, or the room
+// holds no element. Thread-safe (one child process per call; fork copies only the
+// calling thread, which in the child runs assimp alone).
 IfcImportResult import_ifc(const std::string& path, const IfcImportOptions& options = {});
 
 // Clips a box element to the room box in the element's own frame (the room's

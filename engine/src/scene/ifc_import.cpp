@@ -4,10 +4,15 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <map>
+#include <new>
 #include <set>
 #include <sstream>
+#include <stdexcept>
+#include <type_traits>
 
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
@@ -16,6 +21,7 @@
 #include <assimp/Importer.hpp>
 
 #include "deltaseek/error.h"
+#include "scene/ifc_child_process.h"
 #include "scene/ifc_step_scan.h"
 #include "scene/polygon_clip.h"
 
@@ -82,8 +88,17 @@ std::string format_number(double v, int digits = 6) {
     return s.str();
 }
 
+// Bounds on what assimp may return, checked before anything is stored: far more
+// than a building needs (the reference building is about 10,000 triangles), and
+// within int indices.
+constexpr std::uint64_t kMaxVertices = 50'000'000;
+constexpr std::uint64_t kMaxTriangles = 50'000'000;
+// A coordinate beyond 1e8 m (past any georeferenced site: UTM northings stay below
+// 1e7 m) is a broken number, not a building.
+constexpr double kMaxCoordinate = 1e8;
+
 struct Product {
-    std::string id, ifc_class, name;
+    std::string id, ifc_class;
     Eigen::Matrix3d world_from_local = Eigen::Matrix3d::Identity();  // rotation
     Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // local origin, world
     TriangleMesh mesh;                                 // world, metres
@@ -91,9 +106,12 @@ struct Product {
 
 class SceneWalker {
   public:
-    SceneWalker(const aiScene& scene, const IfcStepInfo& info,
+    SceneWalker(const aiScene& scene, const IfcStepInfo& info, const std::string& path,
                 const Eigen::Affine3d& world_from_assimp)
-        : scene_(scene), info_(info), world_from_assimp_(world_from_assimp) {}
+        : scene_(scene),
+          info_(info),
+          path_(path),
+          world_from_assimp_(world_from_assimp) {}
 
     void walk(const aiNode& node, const Eigen::Affine3d& parent) {
         const Eigen::Affine3d assimp_from_node = parent * to_eigen(node.mTransformation);
@@ -104,21 +122,26 @@ class SceneWalker {
             p.id = name.substr(name.size() - 22);
             const std::size_t underscore = name.find('_');
             p.ifc_class = name.substr(0, underscore);
-            p.name = step->name;
             const Eigen::Affine3d world_from_node = world_from_assimp_ * assimp_from_node;
             const Eigen::Matrix3d linear = world_from_node.linear();
             p.world_from_local = clean_rotation(linear / std::cbrt(linear.determinant()));
             p.origin = world_from_node.translation();
-            collect(node, world_from_node, p.mesh);
-            seen_.insert(p.id);
+            if (!p.world_from_local.allFinite() || !p.origin.allFinite()) {
+                throw InputError(path_, step->line,
+                                 step->step_class +
+                                     ": its placement is not a finite rotation and "
+                                     "translation");
+            }
+            collect(node, world_from_node, *step, p.mesh);
             products_.push_back(std::move(p));
         }
-        for (unsigned i = 0; i < node.mNumChildren; ++i)
-            walk(*node.mChildren[i], assimp_from_node);
+        for (unsigned i = 0; i < node.mNumChildren; ++i) {
+            if (node.mChildren && node.mChildren[i])
+                walk(*node.mChildren[i], assimp_from_node);
+        }
     }
 
     std::vector<Product>& products() { return products_; }
-    const std::set<std::string>& seen() const { return seen_; }
 
   private:
     const StepProduct* product_of(const std::string& node_name) const {
@@ -130,40 +153,218 @@ class SceneWalker {
     }
 
     // The node's meshes and those of its mapped items (children that are not
-    // products, nor the $RelVoidsElement / $RelAggregates groups below it).
+    // products, nor the $RelVoidsElement / $RelAggregates groups below it). Indices
+    // assimp gives are checked, and the totals bounded before anything is added.
     void collect(const aiNode& node, const Eigen::Affine3d& world_from_node,
-                 TriangleMesh& out) {
+                 const StepProduct& step, TriangleMesh& out) {
         for (unsigned i = 0; i < node.mNumMeshes; ++i) {
-            const aiMesh& mesh = *scene_.mMeshes[node.mMeshes[i]];
-            const int base = static_cast<int>(out.vertices.size());
-            for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-                const aiVector3D& p = mesh.mVertices[v];
-                out.vertices.push_back(world_from_node * Eigen::Vector3d(p.x, p.y, p.z));
+            if (!node.mMeshes || node.mMeshes[i] >= scene_.mNumMeshes) continue;
+            const aiMesh* mesh = scene_.mMeshes[node.mMeshes[i]];
+            if (!mesh || !mesh->mVertices || !mesh->mFaces) continue;
+            vertices_ += mesh->mNumVertices;
+            triangles_ += mesh->mNumFaces;  // one per face after aiProcess_Triangulate
+            if (vertices_ > kMaxVertices || triangles_ > kMaxTriangles) {
+                throw InputError(path_, step.line,
+                                 step.step_class + ": assimp returned more than " +
+                                     std::to_string(kMaxVertices / 1000000) +
+                                     " million vertices or triangles for the file "
+                                     "(more than deltaseek imports)");
             }
-            for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
-                const aiFace& face = mesh.mFaces[f];
+            const int base = static_cast<int>(out.vertices.size());
+            for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+                const aiVector3D& p = mesh->mVertices[v];
+                const Eigen::Vector3d world =
+                    world_from_node * Eigen::Vector3d(p.x, p.y, p.z);
+                if (!world.allFinite() || world.cwiseAbs().maxCoeff() > kMaxCoordinate) {
+                    throw InputError(path_, step.line,
+                                     step.step_class + " has a vertex at (" +
+                                         format_number(world.x()) + ", " +
+                                         format_number(world.y()) + ", " +
+                                         format_number(world.z()) +
+                                         ") m, beyond 1e8 m or not a number");
+                }
+                out.vertices.push_back(world);
+            }
+            for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+                const aiFace& face = mesh->mFaces[f];
+                if (!face.mIndices) continue;
                 for (unsigned k = 1; k + 1 < face.mNumIndices; ++k) {
-                    out.triangles.emplace_back(
-                        base + static_cast<int>(face.mIndices[0]),
-                        base + static_cast<int>(face.mIndices[k]),
-                        base + static_cast<int>(face.mIndices[k + 1]));
+                    const unsigned a = face.mIndices[0], b = face.mIndices[k],
+                                   c = face.mIndices[k + 1];
+                    if (a >= mesh->mNumVertices || b >= mesh->mNumVertices ||
+                        c >= mesh->mNumVertices) {
+                        continue;
+                    }
+                    out.triangles.emplace_back(base + static_cast<int>(a),
+                                               base + static_cast<int>(b),
+                                               base + static_cast<int>(c));
                 }
             }
         }
         for (unsigned i = 0; i < node.mNumChildren; ++i) {
+            if (!node.mChildren || !node.mChildren[i]) continue;
             const aiNode& child = *node.mChildren[i];
             const std::string name = child.mName.C_Str();
             if (name.rfind("$Rel", 0) == 0 || product_of(name)) continue;
-            collect(child, world_from_node * to_eigen(child.mTransformation), out);
+            collect(child, world_from_node * to_eigen(child.mTransformation), step, out);
         }
     }
 
     const aiScene& scene_;
     const IfcStepInfo& info_;
+    std::string path_;
     Eigen::Affine3d world_from_assimp_;
     std::vector<Product> products_;
-    std::set<std::string> seen_;
+    std::uint64_t vertices_ = 0, triangles_ = 0;
 };
+
+// What the child process sends back: the products assimp gave, in world
+// coordinates, and two numbers for the progress line and the notes.
+struct AssimpReading {
+    unsigned meshes = 0;
+    double assimp_scale = 1.0;
+    std::vector<Product> products;
+};
+
+class Writer {
+  public:
+    template <typename T>
+    void put(const T& value) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        bytes_.append(reinterpret_cast<const char*>(&value), sizeof value);
+    }
+    void put(const std::string& s) {
+        put(static_cast<std::uint64_t>(s.size()));
+        bytes_ += s;
+    }
+    std::string take() { return std::move(bytes_); }
+
+  private:
+    std::string bytes_;
+};
+
+// Reads a Writer's bytes; every count is checked against the bytes left before
+// anything is allocated. A short reply is a fault of deltaseek, not of the input.
+class Reader {
+  public:
+    explicit Reader(const std::string& bytes) : bytes_(bytes) {}
+    template <typename T>
+    T get() {
+        static_assert(std::is_trivially_copyable_v<T>);
+        need(sizeof(T));
+        T value;
+        std::memcpy(&value, bytes_.data() + pos_, sizeof value);
+        pos_ += sizeof value;
+        return value;
+    }
+    std::string get_string() {
+        const std::size_t n = count(1);
+        std::string s = bytes_.substr(pos_, n);
+        pos_ += n;
+        return s;
+    }
+    // A count of items of `item_bytes` each that the bytes left can hold.
+    std::size_t count(std::size_t item_bytes) {
+        const auto n = get<std::uint64_t>();
+        if (n > (bytes_.size() - pos_) / item_bytes) fail();
+        return static_cast<std::size_t>(n);
+    }
+    bool done() const { return pos_ == bytes_.size(); }
+
+  private:
+    void need(std::size_t n) const {
+        if (bytes_.size() - pos_ < n) fail();
+    }
+    [[noreturn]] static void fail() {
+        throw std::runtime_error("the assimp process sent back a malformed reply");
+    }
+    const std::string& bytes_;
+    std::size_t pos_ = 0;
+};
+
+std::string serialise(const AssimpReading& r) {
+    Writer w;
+    w.put(r.meshes);
+    w.put(r.assimp_scale);
+    w.put(static_cast<std::uint64_t>(r.products.size()));
+    for (const Product& p : r.products) {
+        w.put(p.id);
+        w.put(p.ifc_class);
+        for (int i = 0; i < 9; ++i) w.put(p.world_from_local.data()[i]);
+        for (int i = 0; i < 3; ++i) w.put(p.origin[i]);
+        w.put(static_cast<std::uint64_t>(p.mesh.vertices.size()));
+        for (const Eigen::Vector3d& v : p.mesh.vertices) {
+            for (int i = 0; i < 3; ++i) w.put(v[i]);
+        }
+        w.put(static_cast<std::uint64_t>(p.mesh.triangles.size()));
+        for (const Eigen::Vector3i& t : p.mesh.triangles) {
+            for (int i = 0; i < 3; ++i) w.put(static_cast<std::int32_t>(t[i]));
+        }
+    }
+    return w.take();
+}
+
+AssimpReading deserialise(const std::string& bytes) {
+    Reader r(bytes);
+    AssimpReading out;
+    out.meshes = r.get<unsigned>();
+    out.assimp_scale = r.get<double>();
+    out.products.resize(r.count(2 * sizeof(std::uint64_t)));
+    for (Product& p : out.products) {
+        p.id = r.get_string();
+        p.ifc_class = r.get_string();
+        for (int i = 0; i < 9; ++i) p.world_from_local.data()[i] = r.get<double>();
+        for (int i = 0; i < 3; ++i) p.origin[i] = r.get<double>();
+        p.mesh.vertices.resize(r.count(3 * sizeof(double)));
+        for (Eigen::Vector3d& v : p.mesh.vertices) {
+            for (int i = 0; i < 3; ++i) v[i] = r.get<double>();
+        }
+        p.mesh.triangles.resize(r.count(3 * sizeof(std::int32_t)));
+        for (Eigen::Vector3i& t : p.mesh.triangles) {
+            for (int i = 0; i < 3; ++i) {
+                t[i] = r.get<std::int32_t>();
+                if (t[i] < 0 || static_cast<std::size_t>(t[i]) >= p.mesh.vertices.size())
+                    throw std::runtime_error(
+                        "the assimp process sent back a triangle with a bad index");
+            }
+        }
+    }
+    if (!r.done()) throw std::runtime_error("the assimp process sent back extra bytes");
+    return out;
+}
+
+// Runs in the child process: assimp reads the file, the walker turns its scene into
+// products. Throws InputError (with the product's line where known) or
+// std::bad_alloc; nothing here starts a thread.
+std::string read_with_assimp(const std::string& path, const IfcStepInfo& info) {
+    Assimp::Importer importer;
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_IFC_SKIP_SPACE_REPRESENTATIONS, true);
+    const aiScene* scene =
+        importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+    if (!scene || !scene->mRootNode) {
+        const std::string error = importer.GetErrorString();
+        if (error.find("bad_alloc") != std::string::npos) throw std::bad_alloc();
+        std::string line = "assimp could not read the file: " + error;
+        std::replace(line.begin(), line.end(), '\n', ' ');
+        throw InputError(path, line);
+    }
+    // assimp applies an SI prefix (MILLI) itself but not a conversion-based unit
+    // (FOOT): measure what it applied at the root and make up the rest.
+    AssimpReading reading;
+    const Eigen::Matrix3d root = to_eigen(scene->mRootNode->mTransformation).linear();
+    reading.assimp_scale = std::cbrt(root.determinant());
+    reading.meshes = scene->mNumMeshes;
+    if (!std::isfinite(reading.assimp_scale) || !(reading.assimp_scale > 0.0)) {
+        throw InputError(path, "assimp's root transform is not a positive scale");
+    }
+    Eigen::Affine3d world_from_assimp = Eigen::Affine3d::Identity();
+    world_from_assimp.linear() =
+        (info.metres_per_unit / reading.assimp_scale) * zup_from_yup();
+    SceneWalker walker(*scene, info, path, world_from_assimp);
+    walker.walk(*scene->mRootNode, Eigen::Affine3d::Identity());
+    reading.products = std::move(walker.products());
+    return serialise(reading);
+}
 
 // The box of `mesh` in the frame (origin, rotation); nullopt when flat or empty.
 std::optional<Pose> local_box(const TriangleMesh& mesh,
@@ -199,30 +400,22 @@ IfcImportResult import_ifc(const std::string& path, const IfcImportOptions& opti
              " products with a body, length unit " + info.length_unit + " = " +
              format_number(info.metres_per_unit, 10) + " m");
 
-    Assimp::Importer importer;
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_IFC_SKIP_SPACE_REPRESENTATIONS, true);
-    const aiScene* scene =
-        importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
-    if (!scene || !scene->mRootNode) {
-        throw InputError(path, std::string("assimp could not read the file: ") +
-                                   importer.GetErrorString());
-    }
-    // assimp applies an SI prefix (MILLI) itself but not a conversion-based unit
-    // (FOOT): measure what it applied at the root and make up the rest.
-    const Eigen::Matrix3d root = to_eigen(scene->mRootNode->mTransformation).linear();
-    const double assimp_scale = std::cbrt(root.determinant());
+    // assimp is untrusted code (style.md): it reads in a child process, so that a
+    // crash, a hang or a blow-up there is an InputError here.
+    ChildLimits limits;
+    limits.wall_clock_s = options.assimp_timeout_s;
+    limits.extra_address_space_bytes = options.assimp_address_space_bytes;
+    AssimpReading reading = deserialise(run_in_child(
+        path, "assimp", limits, [&] { return read_with_assimp(path, info); }));
+    const double assimp_scale = reading.assimp_scale;
     const double scale = info.metres_per_unit / assimp_scale;
-    Eigen::Affine3d world_from_assimp = Eigen::Affine3d::Identity();
-    world_from_assimp.linear() = scale * zup_from_yup();
     progress("assimp " + std::to_string(aiGetVersionMajor()) + "." +
              std::to_string(aiGetVersionMinor()) + "." +
-             std::to_string(aiGetVersionPatch()) + ": " +
-             std::to_string(scene->mNumMeshes) + " meshes; root scale " +
-             format_number(assimp_scale) + ", applying " + format_number(scale, 10) +
-             " and y-up -> z-up");
-
-    SceneWalker walker(*scene, info, world_from_assimp);
-    walker.walk(*scene->mRootNode, Eigen::Affine3d::Identity());
+             std::to_string(aiGetVersionPatch()) + ": " + std::to_string(reading.meshes) +
+             " meshes; root scale " + format_number(assimp_scale) + ", applying " +
+             format_number(scale, 10) + " and y-up -> z-up");
+    std::set<std::string> seen;
+    for (const Product& p : reading.products) seen.insert(p.id);
 
     IfcImportResult result;
     Scene& out = result.scene;
@@ -241,7 +434,7 @@ IfcImportResult import_ifc(const std::string& path, const IfcImportOptions& opti
     for (const std::string& c : options.exclude_classes) excluded.insert(lower(c));
     std::vector<std::string> skipped;
     for (const auto& [id, p] : info.products) {
-        if (p.has_body && !is_structure(p.step_class) && !walker.seen().count(id)) {
+        if (p.has_body && !is_structure(p.step_class) && !seen.count(id)) {
             skipped.push_back(id);
         }
     }
@@ -253,7 +446,7 @@ IfcImportResult import_ifc(const std::string& path, const IfcImportOptions& opti
     };
     std::vector<Imported> imported;
     int parent_elements = 0;
-    for (Product& p : walker.products()) {
+    for (Product& p : reading.products) {
         if (excluded.count(lower(p.ifc_class))) continue;
         Eigen::Vector3d size;
         std::optional<Pose> pose;
@@ -270,7 +463,7 @@ IfcImportResult import_ifc(const std::string& path, const IfcImportOptions& opti
         Imported item;
         item.element.id = p.id;
         item.element.ifc_class = p.ifc_class;
-        item.element.name = p.name;
+        item.element.name = info.products.at(p.id).name;
         item.element.pose = *pose;
         item.element.geometry.size = size;
         item.element.rgba = class_rgba(p.ifc_class);

@@ -1,7 +1,9 @@
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -19,9 +21,10 @@ struct Statement {
 };
 
 struct Entity {
-    std::string name;  // "IFCSIUNIT"
-    std::string args;  // inside the outer parentheses
-    int line = 0;
+    std::string name;   // "IFCSIUNIT"
+    std::string args;   // inside the outer parentheses
+    int line = 0;       // 1-based line where the statement starts
+    int args_line = 0;  // line of the first character of args
 };
 
 std::string upper(std::string s) {
@@ -36,7 +39,20 @@ std::string trim(std::string_view s) {
     return std::string(s.substr(b, e - b));
 }
 
-// Splits the file into ';'-terminated statements, honouring strings and comments.
+// One line of the file for a message: printable ASCII, at most 40 characters.
+std::string excerpt(std::string_view s) {
+    std::string out;
+    for (const char c : s.substr(0, 40)) {
+        const auto u = static_cast<unsigned char>(c);
+        out += (u >= 0x20 && u < 0x7F) ? c : '?';
+    }
+    return s.size() > 40 ? out + "..." : out;
+}
+
+// Splits the file into ';'-terminated statements, honouring strings and comments,
+// and checks the parentheses: balanced within each statement and at most
+// kMaxNesting deep. A comment's line breaks are kept in the statement's text, so a
+// position in it maps back to its line.
 std::vector<Statement> split_statements(const std::string& path, const std::string& text,
                                         int& lines) {
     std::vector<Statement> out;
@@ -44,6 +60,8 @@ std::vector<Statement> split_statements(const std::string& path, const std::stri
     int line = 1;
     bool in_string = false;
     int string_line = 0;
+    int depth = 0;
+    std::array<int, kMaxNesting + 1> open_line{};  // line of each open '('
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
         if (c == '\n') ++line;
@@ -65,9 +83,11 @@ std::vector<Statement> split_statements(const std::string& path, const std::stri
                     path, line,
                     "comment never closed: the file is truncated or not STEP text");
             }
-            line +=
+            const int breaks =
                 static_cast<int>(std::count(text.begin() + static_cast<long>(i),
                                             text.begin() + static_cast<long>(end), '\n'));
+            line += breaks;
+            if (!current.text.empty()) current.text.append(breaks, '\n');
             i = end + 1;
             continue;
         }
@@ -76,8 +96,25 @@ std::vector<Statement> split_statements(const std::string& path, const std::stri
         if (c == '\'') {
             in_string = true;
             string_line = line;
-        }
-        if (c == ';') {
+        } else if (c == '(') {
+            if (depth == kMaxNesting) {
+                throw InputError(path, line,
+                                 "parentheses nested more than " +
+                                     std::to_string(kMaxNesting) +
+                                     " deep (IFC nests a few levels): not an IFC model");
+            }
+            open_line[depth++] = line;
+        } else if (c == ')') {
+            if (depth == 0) {
+                throw InputError(path, line, "')' without a matching '('");
+            }
+            --depth;
+        } else if (c == ';') {
+            if (depth > 0) {
+                throw InputError(
+                    path, open_line[depth - 1],
+                    "'(' not closed before the ';' on line " + std::to_string(line));
+            }
             current.text = trim(current.text);
             out.push_back(std::move(current));
             current = Statement{};
@@ -137,15 +174,31 @@ std::string strip_parens(const std::string& s) {
     return s;
 }
 
+// Entity ids up to 18 digits (assimp keeps them in 64 bits).
+constexpr std::size_t kMaxIdDigits = 18;
+
 // "#12" -> 12; 0 when not a reference.
 long reference(const std::string& s) {
-    if (s.size() < 2 || s[0] != '#') return 0;
-    char* end = nullptr;
-    const long id = std::strtol(s.c_str() + 1, &end, 10);
-    return (end && *end == '\0') ? id : 0;
+    if (s.size() < 2 || s.size() > kMaxIdDigits + 1 || s[0] != '#') return 0;
+    long id = 0;
+    for (std::size_t i = 1; i < s.size(); ++i) {
+        if (!std::isdigit(static_cast<unsigned char>(s[i]))) return 0;
+        id = id * 10 + (s[i] - '0');
+    }
+    return id;
 }
 
-bool parse_entity(const std::string& text, long& id, Entity& entity) {
+// A STEP keyword: a letter, then letters, digits and '_'.
+bool is_keyword(std::string_view s) {
+    if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+    return std::all_of(s.begin(), s.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+    });
+}
+
+// "#12=IFCWALL(...)" or the complex form "#12=(IFCA(...)IFCB(...))"; line is the
+// statement's first line.
+bool parse_entity(const std::string& text, int line, long& id, Entity& entity) {
     if (text.empty() || text[0] != '#') return false;
     const std::size_t eq = text.find('=');
     if (eq == std::string::npos) return false;
@@ -154,8 +207,53 @@ bool parse_entity(const std::string& text, long& id, Entity& entity) {
     const std::size_t open = rest.find('(');
     if (id == 0 || open == std::string::npos || rest.back() != ')') return false;
     entity.name = upper(trim(std::string_view(rest).substr(0, open)));
+    if (!entity.name.empty() && !is_keyword(entity.name)) return false;
     entity.args = rest.substr(open + 1, rest.size() - open - 2);
+    entity.line = line;
+    const std::size_t args_start = text.size() - rest.size() + open + 1;
+    entity.args_line =
+        line + static_cast<int>(std::count(
+                   text.begin(), text.begin() + static_cast<long>(args_start), '\n'));
     return true;
+}
+
+// Every "#n" outside strings in `args`: calls visit(id, line), or throws for an id
+// too long to be one.
+template <typename Visit>
+void for_each_reference(const std::string& path, const Entity& e, Visit visit) {
+    int line = e.args_line;
+    bool in_string = false;
+    const std::string& a = e.args;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        const char c = a[i];
+        if (c == '\n') ++line;
+        if (in_string) {
+            if (c == '\'') in_string = false;  // '' reads as close and reopen
+            continue;
+        }
+        if (c == '\'') {
+            in_string = true;
+        } else if (c == '#') {
+            std::size_t j = i + 1;
+            long id = 0;
+            while (j < a.size() && std::isdigit(static_cast<unsigned char>(a[j]))) {
+                if (j - i > kMaxIdDigits) {
+                    const std::size_t digits = a.find_first_not_of("0123456789", i + 1);
+                    throw InputError(
+                        path, line,
+                        "entity reference #" + excerpt(a.substr(i + 1, digits - i - 1)) +
+                            " has more than " + std::to_string(kMaxIdDigits) + " digits");
+                }
+                id = id * 10 + (a[j] - '0');
+                ++j;
+            }
+            if (j == i + 1) {
+                throw InputError(path, line, "'#' not followed by an entity number");
+            }
+            visit(id, line);
+            i = j - 1;
+        }
+    }
 }
 
 double si_prefix(const std::string& prefix) {
@@ -176,7 +274,11 @@ std::string si_prefix_name(const std::string& prefix) {
     return "";
 }
 
+// A control character becomes a space, and a value that is no character (a lone
+// surrogate, past U+10FFFF) U+FFFD, so a name stays one line of valid UTF-8.
 void append_utf8(std::string& out, std::uint32_t cp) {
+    if (cp < 0x20 || cp == 0x7F) cp = ' ';
+    if ((cp >= 0xD800 && cp < 0xE000) || cp > 0x10FFFF) cp = 0xFFFD;
     if (cp < 0x80) {
         out += static_cast<char>(cp);
     } else if (cp < 0x800) {
@@ -192,6 +294,41 @@ void append_utf8(std::string& out, std::uint32_t cp) {
         out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
         out += static_cast<char>(0x80 | (cp & 0x3F));
     }
+}
+
+// `s` with each byte that does not start a well-formed UTF-8 sequence replaced by
+// U+FFFD and control characters by spaces (raw bytes in a STEP string are outside
+// ISO 10303-21's alphabet, but exporters write UTF-8).
+std::string valid_utf8(const std::string& s) {
+    std::string out;
+    out.reserve(s.size());
+    for (std::size_t i = 0; i < s.size();) {
+        const auto b = static_cast<unsigned char>(s[i]);
+        const std::size_t n = b < 0x80           ? 1
+                              : (b >> 5) == 0x6  ? 2
+                              : (b >> 4) == 0xE  ? 3
+                              : (b >> 3) == 0x1E ? 4
+                                                 : 0;
+        std::uint32_t cp = n == 1   ? b
+                           : n == 2 ? (b & 0x1F)
+                           : n == 3 ? (b & 0x0F)
+                                    : (b & 0x07);
+        bool ok = n > 0 && i + n <= s.size();
+        for (std::size_t k = 1; ok && k < n; ++k) {
+            const auto c = static_cast<unsigned char>(s[i + k]);
+            ok = (c >> 6) == 0x2;
+            cp = (cp << 6) | (c & 0x3F);
+        }
+        static const std::uint32_t kMin[] = {0, 0, 0x80, 0x800, 0x10000};
+        if (ok && cp >= kMin[n]) {
+            append_utf8(out, cp);
+            i += n;
+        } else {
+            append_utf8(out, 0xFFFD);
+            ++i;
+        }
+    }
+    return out;
 }
 
 std::uint32_t hex_value(std::string_view s) {
@@ -243,12 +380,19 @@ std::string decode_step_string(const std::string& literal) {
             out += s[i];
         }
     }
-    return out;
+    return valid_utf8(out);
 }
 
 IfcStepInfo scan_ifc_step(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "cannot open the IFC file");
+    std::error_code ec;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+    if (!ec && bytes > kMaxIfcBytes) {
+        throw InputError(path, "the file holds " + std::to_string(bytes >> 20) +
+                                   " MiB; deltaseek reads IFC files up to " +
+                                   std::to_string(kMaxIfcBytes >> 20) + " MiB");
+    }
     std::ostringstream buffer;
     buffer << in.rdbuf();
     std::string text = buffer.str();
@@ -261,39 +405,91 @@ IfcStepInfo scan_ifc_step(const std::string& path) {
             path, 1, "not an IFC file: STEP text starting with ISO-10303-21; expected");
     }
     const std::vector<Statement> statements = split_statements(path, text, info.lines);
+    text = std::string();
 
-    // HEADER ... ENDSEC; DATA; ... ENDSEC; END-ISO-10303-21;
-    bool in_data = false, saw_data_end = false, saw_end = false;
-    std::unordered_map<long, Entity> entities;
+    // ISO-10303-21; HEADER; ... ENDSEC; DATA; ... ENDSEC; [DATA; ... ENDSEC;]
+    // END-ISO-10303-21;
+    enum class Section { kStart, kBeforeHeader, kHeader, kBetween, kData, kEnd };
+    Section section = Section::kStart;
+    bool saw_data = false;
+    std::vector<Entity> entities;  // in file order
+    std::unordered_map<long, std::size_t> index;
     entities.reserve(statements.size());
+    index.reserve(statements.size());
     for (const Statement& st : statements) {
         const std::string head =
             upper(st.text.substr(0, std::min<std::size_t>(st.text.size(), 20)));
-        if (!in_data) {
-            if (head.rfind("FILE_SCHEMA", 0) == 0) {
-                const std::size_t q0 = st.text.find('\'');
-                const std::size_t q1 = st.text.find('\'', q0 + 1);
-                if (q0 != std::string::npos && q1 != std::string::npos) {
-                    info.schema = upper(st.text.substr(q0 + 1, q1 - q0 - 1));
+        const bool is_data = head == "DATA" || head.rfind("DATA(", 0) == 0;
+        const bool is_endsec = head == "ENDSEC";
+        const bool is_end = head == "END-ISO-10303-21";
+        switch (section) {
+            case Section::kStart:
+                section = Section::kBeforeHeader;  // ISO-10303-21, checked above
+                continue;
+            case Section::kBeforeHeader:
+                if (head != "HEADER") {
+                    throw InputError(path, st.line,
+                                     "HEADER; expected after ISO-10303-21;, got '" +
+                                         excerpt(st.text) + "'");
                 }
-            } else if (head == "DATA") {
-                in_data = true;
-            } else if (head == "END-ISO-10303-21") {
-                saw_end = true;
-            }
-            continue;
+                section = Section::kHeader;
+                continue;
+            case Section::kHeader:
+                if (is_endsec) {
+                    section = Section::kBetween;
+                } else if (is_data || is_end) {
+                    throw InputError(path, st.line,
+                                     "the header section is not closed with ENDSEC;");
+                } else if (head.rfind("FILE_SCHEMA", 0) == 0) {
+                    const std::size_t q0 = st.text.find('\'');
+                    const std::size_t q1 = st.text.find('\'', q0 + 1);
+                    if (q0 != std::string::npos && q1 != std::string::npos) {
+                        info.schema = upper(st.text.substr(q0 + 1, q1 - q0 - 1));
+                    }
+                }
+                continue;
+            case Section::kBetween:
+                if (is_data) {
+                    section = Section::kData;
+                    saw_data = true;
+                } else if (is_end && saw_data) {
+                    section = Section::kEnd;
+                } else if (is_end) {
+                    throw InputError(path, st.line, "the file has no DATA section");
+                } else {
+                    throw InputError(path, st.line,
+                                     "DATA; or END-ISO-10303-21; expected after ENDSEC;, "
+                                     "got '" +
+                                         excerpt(st.text) + "'");
+                }
+                continue;
+            case Section::kData:
+                break;
+            case Section::kEnd:
+                throw InputError(
+                    path, st.line,
+                    "text after END-ISO-10303-21;: '" + excerpt(st.text) + "'");
         }
-        if (head == "ENDSEC") {
-            in_data = false;
-            saw_data_end = true;
+        if (is_endsec) {
+            section = Section::kBetween;
             continue;
         }
         long id = 0;
         Entity entity;
-        if (parse_entity(st.text, id, entity)) {
-            entity.line = st.line;
-            entities.emplace(id, std::move(entity));
+        if (!parse_entity(st.text, st.line, id, entity)) {
+            throw InputError(path, st.line,
+                             "an entity instance '#id=NAME(...);' expected in the DATA "
+                             "section, got '" +
+                                 excerpt(st.text) + "'");
         }
+        const auto [it, added] = index.emplace(id, entities.size());
+        if (!added) {
+            throw InputError(path, st.line,
+                             "entity #" + std::to_string(id) +
+                                 " is defined twice (first on line " +
+                                 std::to_string(entities[it->second].line) + ")");
+        }
+        entities.push_back(std::move(entity));
     }
     if (info.schema.empty()) {
         throw InputError(path, "no FILE_SCHEMA in the header: not an IFC file");
@@ -307,19 +503,27 @@ IfcStepInfo scan_ifc_step(const std::string& path) {
                       "Export the model as IFC2X3 (Coordination View 2.0) and import "
                       "that");
     }
-    if (!saw_data_end || !saw_end ||
-        upper(statements.back().text) != "END-ISO-10303-21") {
+    if (section != Section::kEnd) {
         throw InputError(path, info.lines,
                          "the file is truncated: it stops before the closing "
                          "END-ISO-10303-21; (" +
                              std::to_string(entities.size()) + " entities read)");
     }
+    for (const Entity& e : entities) {
+        for_each_reference(path, e, [&](long id, int line) {
+            if (!index.count(id)) {
+                throw InputError(path, line,
+                                 "#" + std::to_string(id) +
+                                     " refers to an entity the file does not define");
+            }
+        });
+    }
 
     // Length unit: IFCUNITASSIGNMENT -> IFCSIUNIT(.LENGTHUNIT., prefix) or
     // IFCCONVERSIONBASEDUNIT(.LENGTHUNIT., 'FOOT', IFCMEASUREWITHUNIT(value, SI unit)).
     const auto find = [&](long id) -> const Entity* {
-        const auto it = entities.find(id);
-        return it == entities.end() ? nullptr : &it->second;
+        const auto it = index.find(id);
+        return it == index.end() ? nullptr : &entities[it->second];
     };
     const auto si_factor = [&](const Entity& e, std::string* name) {
         const std::vector<std::string> a = split_args(e.args);
@@ -327,7 +531,7 @@ IfcStepInfo scan_ifc_step(const std::string& path) {
         if (name) *name = si_prefix_name(upper(a[2])) + si_prefix_name(upper(a[3]));
         return si_prefix(upper(a[2]));
     };
-    for (const auto& [id, e] : entities) {
+    for (const Entity& e : entities) {
         if (e.name != "IFCUNITASSIGNMENT") continue;
         for (const std::string& ref : split_args(strip_parens(e.args))) {
             const Entity* unit = find(reference(ref));
@@ -369,7 +573,7 @@ IfcStepInfo scan_ifc_step(const std::string& path) {
     // IFCPRODUCTDEFINITIONSHAPE.
     static const char* kNotBody[] = {"'AXIS'",       "'FOOTPRINT'", "'BOX'",
                                      "'ANNOTATION'", "'PROFILE'",   "'PLAN'"};
-    for (const auto& [id, e] : entities) {
+    for (const Entity& e : entities) {
         if (e.args.size() < 24 || e.args[0] != '\'' || e.args[23] != '\'') continue;
         const std::vector<std::string> a = split_args(e.args);
         if (a.size() < 7) continue;
@@ -392,7 +596,18 @@ IfcStepInfo scan_ifc_step(const std::string& path) {
                 }
             }
         }
-        info.products.emplace(a[0].substr(1, 22), std::move(product));
+        // The GlobalId is the element id: two products with one id would make a
+        // manifest that names two elements alike.
+        const auto [it, added] =
+            info.products.emplace(a[0].substr(1, 22), std::move(product));
+        if (!added) {
+            throw InputError(path, e.line,
+                             "GlobalId '" + it->first + "' of this " + e.name +
+                                 " is already the GlobalId of the " +
+                                 it->second.step_class + " on line " +
+                                 std::to_string(it->second.line) +
+                                 " (a GlobalId names one product)");
+        }
     }
     return info;
 }
