@@ -2,9 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <numbers>
 #include <set>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -61,6 +63,42 @@ const Element& only(const Scene& scene) {
 }
 
 // Worked by hand: a 4 x 0.2 x 2.5 m wall at (1, 2, 0): centre (3, 2.1, 1.25).
+// The message import_ifc throws for wall_opening.ifc with `from` replaced by `to`.
+std::string import_error(const std::string& name, const std::string& from,
+                         const std::string& to) {
+    std::ifstream in(fixture("wall_opening.ifc"));
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string s = text.str();
+    EXPECT_NE(s.find(from), std::string::npos) << from;
+    if (s.find(from) != std::string::npos) s.replace(s.find(from), from.size(), to);
+    const std::string path = test::write_temp_file("ifc_import/" + name + ".ifc", s);
+    try {
+        import_ifc(path);
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        return what.substr(std::min(what.size(), path.size() + 1));
+    }
+    return "no error";
+}
+
+// Coordinates assimp returns are bounded before they are stored: beyond 1e6 m (or
+// past float range, where assimp gives inf) is an error on the product's line.
+TEST(IfcImport, AbsurdCoordinatesAreInputErrors) {
+    const std::string placement = "#100=IFCCARTESIANPOINT((1.0,2.0,0.0));";
+    EXPECT_EQ(
+        import_error("far", placement, "#100=IFCCARTESIANPOINT((1.E7,2.0,0.0));"),
+        "43: IFCWALLSTANDARDCASE has a vertex at (1e+07, 2.2, 2.5) m, not a number or "
+        "beyond 1e6 m from the origin (single-precision ray tracing: move the model "
+        "near the origin)");
+    EXPECT_EQ(
+        import_error("huge", placement, "#100=IFCCARTESIANPOINT((1.E200,2.0,0.0));"),
+        "43: IFCWALLSTANDARDCASE: its placement is not a finite rotation and "
+        "translation");
+    EXPECT_EQ(import_error("near", placement, "#100=IFCCARTESIANPOINT((9.E5,2.0,0.0));"),
+              "no error");
+}
+
 TEST(IfcImport, WallWithOpeningIsItsBox) {
     const IfcImportResult r = import_ifc(fixture("wall_opening.ifc"));
     const Element& wall = only(r.scene);

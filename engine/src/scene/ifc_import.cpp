@@ -93,9 +93,10 @@ std::string format_number(double v, int digits = 6) {
 // within int indices.
 constexpr std::uint64_t kMaxVertices = 50'000'000;
 constexpr std::uint64_t kMaxTriangles = 50'000'000;
-// A coordinate beyond 1e8 m (past any georeferenced site: UTM northings stay below
-// 1e7 m) is a broken number, not a building.
-constexpr double kMaxCoordinate = 1e8;
+// A coordinate beyond 1e6 m is refused, as the scenario reader refuses moves that
+// far: Embree traces in single precision, which resolves only 6 cm there (a
+// georeferenced model must be moved near the origin first).
+constexpr double kMaxCoordinate = 1e6;
 
 struct Product {
     std::string id, ifc_class;
@@ -181,7 +182,9 @@ class SceneWalker {
                                          format_number(world.x()) + ", " +
                                          format_number(world.y()) + ", " +
                                          format_number(world.z()) +
-                                         ") m, beyond 1e8 m or not a number");
+                                         ") m, not a number or beyond 1e6 m from the "
+                                         "origin (single-precision "
+                                         "ray tracing: move the model near the origin)");
                 }
                 out.vertices.push_back(world);
             }
