@@ -40,9 +40,22 @@ std::string failure(const std::function<std::string()>& work, ChildLimits limits
 TEST(IfcChildProcess, ReturnsTheChildsBytes) {
     const std::string bytes("a\0b\nc", 5);
     EXPECT_EQ(run_in_child("model.ifc", "assimp", {}, [&] { return bytes; }), bytes);
-    // Larger than a pipe's buffer: the parent reads while the child writes.
+    // Larger than a pipe's buffer.
     const std::string big(5 << 20, 'x');
     EXPECT_EQ(run_in_child("model.ifc", "assimp", {}, [&] { return big; }), big);
+    EXPECT_EQ(run_in_child("model.ifc", "assimp", {}, [] { return std::string(); }), "");
+}
+
+TEST(IfcChildProcess, ReplySizeIsBounded) {
+    ChildLimits limits;
+    limits.max_reply_bytes = 1000;
+    EXPECT_EQ(failure([] { return std::string(1001, 'x'); }, limits),
+              "model.ifc: assimp returned 1001 bytes of geometry for the file, more than "
+              "the 1000 deltaseek reads");
+    EXPECT_EQ(
+        run_in_child("model.ifc", "assimp", limits, [] { return std::string(1000, 'x'); })
+            .size(),
+        1000u);
 }
 
 TEST(IfcChildProcess, CrashIsAnInputError) {

@@ -2,13 +2,15 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -32,7 +34,8 @@
 namespace deltaseek {
 namespace {
 
-// The child's reply: one status byte, an 8-byte length, the payload.
+// The child's reply: one status byte and an 8-byte length through the pipe, the
+// payload in a memory file.
 enum Status : char {
     kOk = 'K',           // payload: work()'s bytes
     kInputError = 'I',   // payload: "LINE\nmessage"
@@ -65,11 +68,15 @@ bool write_all(int fd, const char* data, std::size_t size) {
     return true;
 }
 
-[[noreturn]] void child_main(int fd, std::size_t address_space_limit,
+// The payload goes to `payload_fd` (a memory file: the child never waits for the
+// parent to drain a pipe), the status and length to `status_fd` last.
+[[noreturn]] void child_main(int status_fd, int payload_fd,
+                             std::size_t address_space_limit,
                              const std::function<std::string()>& work) {
     // A crash here is expected: die of the signal (not in a handler the parent
     // installed, a sanitizer's included) and leave no core file.
-    for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) ::signal(sig, SIG_DFL);
+    for (const int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT})
+        ::signal(sig, SIG_DFL);
     const rlimit no_core{0, 0};
     ::setrlimit(RLIMIT_CORE, &no_core);
     if (address_space_limit > 0) {
@@ -104,8 +111,8 @@ bool write_all(int fd, const char* data, std::size_t size) {
         char header[9];
         header[0] = status;
         std::memcpy(header + 1, &size, sizeof size);
-        const bool sent = write_all(fd, header, sizeof header) &&
-                          write_all(fd, payload.data(), payload.size());
+        const bool sent = write_all(payload_fd, payload.data(), payload.size()) &&
+                          write_all(status_fd, header, sizeof header);
         ::_exit(sent ? 0 : 3);
     } catch (...) {
         ::_exit(4);  // out of memory while reporting: the parent sees no reply
@@ -128,17 +135,26 @@ std::string run_in_child(const std::string& file, const std::string& reader,
         throw std::runtime_error(std::string("cannot create a pipe: ") +
                                  std::strerror(errno));
     }
+    const int payload_fd = ::memfd_create("deltaseek-child-reply", MFD_CLOEXEC);
+    if (payload_fd < 0) {
+        const int error = errno;
+        ::close(fds[0]);
+        ::close(fds[1]);
+        throw std::runtime_error(std::string("cannot create a memory file: ") +
+                                 std::strerror(error));
+    }
     const pid_t pid = ::fork();
     if (pid < 0) {
         const int error = errno;
         ::close(fds[0]);
         ::close(fds[1]);
+        ::close(payload_fd);
         throw std::runtime_error("cannot start a process for " + reader + ": " +
                                  std::strerror(error));
     }
     if (pid == 0) {
         ::close(fds[0]);
-        child_main(fds[1], address_space_limit, work);
+        child_main(fds[1], payload_fd, address_space_limit, work);
     }
     ::close(fds[1]);
 
@@ -151,9 +167,10 @@ std::string run_in_child(const std::string& file, const std::string& reader,
                                                                      Clock::now())
             .count();
     };
-    std::string reply;
-    bool timed_out = false, too_big = false;
-    char buffer[1 << 16];
+    // The pipe ends (EOF) when the child exits; it sends only the 9-byte header.
+    std::string header;
+    bool timed_out = false;
+    char buffer[64];
     for (;;) {
         const auto left = ms_left();
         if (left <= 0) {
@@ -170,34 +187,52 @@ std::string run_in_child(const std::string& file, const std::string& reader,
         }
         const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
         if (n < 0 && (errno == EINTR || errno == EAGAIN)) continue;
-        if (n <= 0) break;  // end of the reply (or an error: judged by the status)
-        if (reply.size() + static_cast<std::size_t>(n) > limits.max_reply_bytes) {
-            too_big = true;
-            break;
-        }
-        reply.append(buffer, static_cast<std::size_t>(n));
+        if (n <= 0) break;  // the child is gone (or an error: judged by the status)
+        if (header.size() < 9) header.append(buffer, static_cast<std::size_t>(n));
     }
     ::close(fds[0]);
 
     int status = 0;
-    bool killed = timed_out || too_big;
+    bool killed = timed_out;
     if (killed) ::kill(pid, SIGKILL);
     for (;;) {
         const pid_t done = ::waitpid(pid, &status, killed ? 0 : WNOHANG);
         if (done == pid) break;
         if (done < 0 && errno != EINTR) {
+            const int error = errno;
+            ::close(payload_fd);
             throw std::runtime_error("cannot wait for the " + reader +
-                                     " process: " + std::strerror(errno));
+                                     " process: " + std::strerror(error));
         }
         if (done == 0) {
             if (ms_left() <= 0) {
                 ::kill(pid, SIGKILL);
                 killed = timed_out = true;
             } else {
-                std::this_thread::sleep_for(std::chrono::milliseconds(2));
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
             }
         }
     }
+    // The payload's size is checked before it is read into memory.
+    struct stat payload_stat {};
+    const bool have_size = ::fstat(payload_fd, &payload_stat) == 0;
+    const auto payload_size =
+        static_cast<std::uint64_t>(have_size ? payload_stat.st_size : 0);
+    std::string reply;
+    const bool too_big = payload_size > limits.max_reply_bytes;
+    if (!timed_out && !too_big && have_size) {
+        reply.resize(static_cast<std::size_t>(payload_size));
+        std::size_t got = 0;
+        while (got < reply.size()) {
+            const ssize_t n = ::pread(payload_fd, reply.data() + got, reply.size() - got,
+                                      static_cast<off_t>(got));
+            if (n < 0 && errno == EINTR) continue;
+            if (n <= 0) break;
+            got += static_cast<std::size_t>(n);
+        }
+        reply.resize(got);
+    }
+    ::close(payload_fd);
 
     const auto fail = [&](const std::string& why) -> InputError {
         return InputError(file, reader + " failed reading the file (" + why + ")");
@@ -209,19 +244,19 @@ std::string run_in_child(const std::string& file, const std::string& reader,
                                    seconds.str() + " s and was stopped");
     }
     if (too_big) {
-        throw InputError(file, reader + " returned more than " +
-                                   std::to_string(limits.max_reply_bytes >> 20) +
-                                   " MiB of geometry for the file and was stopped");
+        throw InputError(file, reader + " returned " + std::to_string(payload_size) +
+                                   " bytes of geometry for the file, more than the " +
+                                   std::to_string(limits.max_reply_bytes) +
+                                   " deltaseek reads");
     }
     if (WIFSIGNALED(status)) throw fail("signal " + std::to_string(WTERMSIG(status)));
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     std::uint64_t size = 0;
-    if (reply.size() >= 9) std::memcpy(&size, reply.data() + 1, sizeof size);
-    if (code != 0 || reply.size() < 9 || size != reply.size() - 9) {
+    if (header.size() == 9) std::memcpy(&size, header.data() + 1, sizeof size);
+    if (code != 0 || header.size() != 9 || size != reply.size()) {
         throw fail("exit status " + std::to_string(code));
     }
-    const char kind = reply[0];
-    reply.erase(0, 9);
+    const char kind = header[0];
     switch (kind) {
         case kOk:
             return reply;

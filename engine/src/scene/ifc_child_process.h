@@ -19,15 +19,16 @@ struct ChildLimits {
     // limit. Not applied under AddressSanitizer, whose shadow memory needs terabytes
     // of address space.
     std::size_t extra_address_space_bytes = std::size_t{4} << 30;
-    // Largest reply the parent accepts.
+    // Largest reply the parent reads (checked before it allocates).
     std::size_t max_reply_bytes = std::size_t{2} << 30;
 };
 
-// Forks; the child runs work() and sends the bytes it returns back through a pipe,
-// then _exits. work() runs alone in the child: it must not start threads (no
-// OpenMP) and gets no stdin, stdout or stderr (all /dev/null). An InputError it
-// throws is rethrown here with its line; std::bad_alloc means the address-space
-// limit was hit.
+// Forks; the child runs work(), writes the bytes it returns into a memory file
+// (memfd) and its status into a pipe, then _exits; the parent waits on the pipe
+// with the wall-clock limit and reads the reply after checking its size. work() runs
+// alone in the child: it must not start threads (no OpenMP) and gets no stdin, stdout or
+// stderr (all /dev/null). An InputError it throws is rethrown here with its line;
+// std::bad_alloc means the address-space limit was hit.
 //
 // Throws InputError(file, ...) "READER failed reading the file (signal N)" for a
 // child killed by a signal, "... (exit status N)" for one that exits without a
