@@ -64,7 +64,7 @@ struct IfcImportResult {
 // not STEP text or not well-formed, is IFC4 or later (assimp reads IFC2X3 only), is
 // truncated, repeats a GlobalId, makes assimp crash ("assimp failed reading the
 // file (signal 11)"), run past the time or memory limit, or return coordinates
-// that are not finite or beyond 1e8 m, holds no product with geometry, or the room
+// that are not finite or beyond 1e6 m, holds no product with geometry, or the room
 // holds no element. Thread-safe (one child process per call; fork copies only the
 // calling thread, which in the child runs assimp alone).
 IfcImportResult import_ifc(const std::string& path, const IfcImportOptions& options = {});
