@@ -1,10 +1,12 @@
 // deltaseek envelope: the closed-form vertical sensing limit of every camera.
 #include <cmath>
-#include <cstdio>
 #include <memory>
+#include <string>
 
 #include "command_registry.h"
+#include "option_checks.h"
 #include "scene_options.h"
+#include "text_output.h"
 
 namespace deltaseek::cli {
 namespace {
@@ -18,38 +20,49 @@ struct EnvelopeOptions {
 void run(const EnvelopeOptions& options) {
     const Inputs inputs = load_inputs(options.scene);
     CameraIntrinsics camera = camera_preset(inputs.robot, options.camera);
-    if (options.far > 0.0) camera.far = options.far;
+    if (options.far > 0.0) {
+        if (!(options.far > camera.near)) {
+            throw InputError("--far", "must be beyond the camera's near plane at " +
+                                          readable_number(camera.near) + " m, got '" +
+                                          readable_number(options.far) + "'");
+        }
+        camera.far = options.far;
+    }
     const EnvelopeReport report = vertical_envelope(
         inputs.robot, camera, &inputs.scene.nominal, &inputs.scene.scenario);
     if (options.scene.json) {
         emit(options.scene, envelope_json(report));
         return;
     }
-    std::printf("vertical sensing envelope at the %.2f m axial cutoff\n", report.far);
-    std::printf(
-        "  %-12s height %.4f m  pitch %+.3f rad  reaches z = %.4f m (numeric %.4f)\n",
-        "chassis", report.chassis.height, report.chassis.pitch, report.chassis.reach,
-        report.chassis.numeric_reach);
+    const auto z = [](double value) { return clean_zero(value, 4); };
+    std::string text;
+    appendf(text, "vertical sensing envelope at the %.2f m axial cutoff\n", report.far);
+    appendf(text,
+            "  %-12s height %.4f m  pitch %+.3f rad  reaches z = %.4f m (numeric %.4f)\n",
+            "chassis", z(report.chassis.height), clean_zero(report.chassis.pitch, 3),
+            z(report.chassis.reach), z(report.chassis.numeric_reach));
     for (const CameraEnvelope& e : report.wrist) {
-        std::printf(
-            "  wrist %-6s height %.4f m  pitch %+.3f rad  reaches z = %.4f m (numeric "
-            "%.4f)\n",
-            e.name.c_str(), e.height, e.pitch, e.reach, e.numeric_reach);
+        appendf(text,
+                "  wrist %-6s height %.4f m  pitch %+.3f rad  reaches z = %.4f m (numeric "
+                "%.4f)\n",
+                e.name.c_str(), z(e.height), clean_zero(e.pitch, 3), z(e.reach),
+                z(e.numeric_reach));
     }
-    std::printf("wrist reach %.4f m\n", report.wrist_reach);
+    appendf(text, "wrist reach %.4f m\n", z(report.wrist_reach));
     if (report.ceiling) {
-        std::printf("ceiling     %.4f m (lowest underside of the ceiling elements)\n",
-                    *report.ceiling);
-        std::printf("wrist-only band %.4f m between the chassis reach and the ceiling\n",
-                    *report.band);
+        appendf(text, "ceiling     %.4f m (lowest underside of the ceiling elements)\n",
+                z(*report.ceiling));
+        appendf(text, "wrist-only band %.4f m between the chassis reach and the ceiling\n",
+                z(*report.band));
     }
     for (const HeightChange& h : report.height_changes) {
-        std::printf("change %-20s bottom %.4f m, %.1f mm %s the chassis reach\n",
-                    h.id.c_str(), h.bottom, 1000.0 * std::abs(h.above_chassis),
-                    h.above_chassis >= 0.0 ? "above" : "below");
+        appendf(text, "change %-20s bottom %.4f m, %.1f mm %s the chassis reach\n",
+                h.id.c_str(), z(h.bottom), clean_zero(1000.0 * std::abs(h.above_chassis), 1),
+                h.above_chassis >= 0.0 ? "above" : "below");
     }
-    std::printf("closed form vs numeric far-plane sampling: max error %.2e m\n",
-                report.numeric_max_error);
+    appendf(text, "closed form vs numeric far-plane sampling: max error %.2e m\n",
+            report.numeric_max_error);
+    emit(options.scene, text);
 }
 
 void setup(CLI::App& app) {
@@ -60,13 +73,14 @@ void setup(CLI::App& app) {
         "camera "
         "in every posture: z_max = h + far * (cos(p) * t - sin(p)), checked against "
         "samples of the far-plane edges; the ceiling and the wrist-only band above the "
-        "chassis limit (reference-model section 3).");
+        "chassis limit (docs/model.md section 3).");
     add_scene_options(*command, options->scene);
     add_output_options(*command, options->scene);
     command
         ->add_option("--far", options->far,
-                     "Axial depth cutoff, metres (default: the robot's, 5.0)")
-        ->check(CLI::PositiveNumber);
+                     "Axial depth cutoff, metres, beyond the near plane (default: the "
+                     "robot's, 5.0)")
+        ->check(positive_in_range(0.01, 1000.0));
     add_camera_option(*command, options->camera);
     add_out_file_option(*command, options->scene.out);
     command->callback([options] { run(*options); });

@@ -4,11 +4,32 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include <deltaseek/deltaseek.h>
 #include <CLI/CLI.hpp>
 
 #include "command_registry.h"
+
+namespace {
+
+// Every message the user sees is one line: line breaks inside become "; ".
+std::string one_line(const std::string& message) {
+    std::string line;
+    bool gap = false;
+    for (const char c : message) {
+        if (c == '\n' || c == '\r') {
+            gap = !line.empty();
+            continue;
+        }
+        if (gap) line += "; ";
+        gap = false;
+        line += c;
+    }
+    return line;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{
@@ -18,6 +39,10 @@ int main(int argc, char** argv) {
         "Husky A300 + UR5e robot."};
     app.require_subcommand(1);
     app.set_version_flag("--version", DELTASEEK_VERSION);
+    // One line per error, without CLI11's "Run with --help for more information.";
+    // set before the commands are added, which copy it.
+    app.failure_message(
+        [](const CLI::App*, const CLI::Error& e) { return one_line(e.what()) + "\n"; });
     deltaseek::cli::add_registered_commands(app);
     try {
         app.parse(argc, argv);
@@ -31,10 +56,10 @@ int main(int argc, char** argv) {
         app.exit(e);
         return 2;
     } catch (const deltaseek::InputError& e) {
-        std::cerr << e.what() << "\n";
+        std::cerr << one_line(e.what()) << "\n";
         return 2;
     } catch (const std::exception& e) {
-        std::cerr << "deltaseek: error: " << e.what() << "\n";
+        std::cerr << "deltaseek: error: " << one_line(e.what()) << "\n";
         return 1;
     }
     return 0;

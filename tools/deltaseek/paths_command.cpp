@@ -1,9 +1,12 @@
 // deltaseek paths: drivable versus straight-line distance between candidate positions.
-#include <cstdio>
 #include <memory>
+#include <string>
 
 #include "command_registry.h"
+#include "option_checks.h"
+#include "progress.h"
 #include "scene_options.h"
+#include "text_output.h"
 
 namespace deltaseek::cli {
 namespace {
@@ -15,35 +18,49 @@ struct PathsOptions {
 };
 
 void run(const PathsOptions& options) {
+    ProgressLine progress(progress_wanted(options.scene.quiet, stderr_is_terminal()));
     const Inputs inputs = load_inputs(options.scene);
-    const CandidateSet candidates = generate_candidates(
-        inputs.scene.nominal, candidate_options(options.scene, inputs));
+    const CandidateOptions candidate = candidate_options(options.scene, inputs);
+    const CandidateSet candidates = generate_candidates(inputs.scene.nominal, candidate);
+    require_candidates(candidates, candidate, options.scene, inputs);
+    progress.note("paths: occupancy grid", 0.0);
     OccupancyGridOptions grid;
     grid.resolution = options.resolution;
     grid.inflation = inputs.robot.circumscribed_radius;
     const OccupancyGrid occupancy(inputs.scene.nominal, grid);
     const DrivableDistance distance(occupancy);
-    const PathStatistics stats = path_statistics(
-        candidates.positions, distance, {.threads = thread_count(options.threads)});
+    PathStatisticsOptions statistics{.threads = thread_count(options.threads)};
+    if (progress.enabled()) {
+        progress.start("paths: distance fields");
+        statistics.progress = [&progress](std::int64_t done, std::int64_t total) {
+            progress.update(done, total);
+        };
+    }
+    const PathStatistics stats = path_statistics(candidates.positions, distance, statistics);
+    progress.clear();
     if (options.scene.json) {
         emit(options.scene, paths_json(stats));
         return;
     }
-    std::printf(
-        "occupancy grid %d x %d cells of %.2f m, origin (%.3f, %.3f), %.3f m inflation\n",
-        occupancy.rows(), occupancy.cols(), occupancy.resolution(),
-        occupancy.origin().x(), occupancy.origin().y(), occupancy.inflation());
-    std::printf("%d pairs of %zu candidate positions (%d unreachable)\n", stats.pairs,
-                candidates.positions.size(), stats.unreachable_pairs);
-    std::printf(
-        "drivable / straight-line distance: mean %.4f, SD %.4f, min %.4f, max %.4f\n",
-        stats.mean_ratio, stats.sd_ratio, stats.min_ratio, stats.max_ratio);
+    const auto c = [](double value) { return clean_zero(value, 3); };
+    std::string text;
+    appendf(text,
+            "occupancy grid %d x %d cells of %.2f m, origin (%.3f, %.3f), %.3f m "
+            "inflation\n",
+            occupancy.rows(), occupancy.cols(), occupancy.resolution(),
+            c(occupancy.origin().x()), c(occupancy.origin().y()), occupancy.inflation());
+    appendf(text, "%d pairs of %zu candidate positions (%d unreachable)\n", stats.pairs,
+            candidates.positions.size(), stats.unreachable_pairs);
+    appendf(text,
+            "drivable / straight-line distance: mean %.4f, SD %.4f, min %.4f, max %.4f\n",
+            stats.mean_ratio, stats.sd_ratio, stats.min_ratio, stats.max_ratio);
     if (stats.max_pair_first >= 0) {
         const auto& a = candidates.positions[stats.max_pair_first];
         const auto& b = candidates.positions[stats.max_pair_second];
-        std::printf("worst pair (%.3f, %.3f) -> (%.3f, %.3f)\n", a.x(), a.y(), b.x(),
-                    b.y());
+        appendf(text, "worst pair (%.3f, %.3f) -> (%.3f, %.3f)\n", c(a.x()), c(a.y()),
+                c(b.x()), c(b.y()));
     }
+    emit(options.scene, text);
 }
 
 void setup(CLI::App& app) {
@@ -52,15 +69,18 @@ void setup(CLI::App& app) {
         "paths",
         "Drivable versus straight-line distance over every pair of candidate positions: "
         "Dijkstra on an 8-connected occupancy grid of the nominal model, obstacles "
-        "inflated by the robot's circumscribed radius (reference-model section 6).");
+        "inflated by the robot's circumscribed radius (docs/model.md section 6).");
     add_scene_options(*command, options->scene);
     add_candidate_options(*command, options->scene);
     add_output_options(*command, options->scene);
-    command->add_option("--resolution", options->resolution, "Grid cell size, metres")
+    command
+        ->add_option("--resolution", options->resolution,
+                     "Grid cell size, metres (0.01 to 10)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positive_in_range(0.01, 10.0));
     add_threads_option(*command, options->threads);
     add_out_file_option(*command, options->scene.out);
+    add_quiet_option(*command, options->scene.quiet);
     command->callback([options] { run(*options); });
 }
 

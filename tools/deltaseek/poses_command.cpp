@@ -1,39 +1,59 @@
 // deltaseek poses: the candidate sensor poses of a scene for a robot.
-#include <cstdio>
-#include <iostream>
+#include <chrono>
 #include <memory>
+#include <string>
 
 #include "command_registry.h"
+#include "progress.h"
 #include "scene_options.h"
+#include "text_output.h"
 
 namespace deltaseek::cli {
 namespace {
 
+double seconds_since(std::chrono::steady_clock::time_point begin) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+}
+
 void run(const SceneOptions& options) {
+    const auto begin = std::chrono::steady_clock::now();
+    // The pose generators report no count of their own, so the line names the step.
+    ProgressLine progress(progress_wanted(options.quiet, stderr_is_terminal()));
+    progress.note("poses: step 1 of 3, candidate grid", 0.0);
     const Inputs inputs = load_inputs(options);
-    const CandidateSet candidates =
-        generate_candidates(inputs.scene.nominal, candidate_options(options, inputs));
+    const CandidateOptions candidate = candidate_options(options, inputs);
+    const CandidateSet candidates = generate_candidates(inputs.scene.nominal, candidate);
+    require_candidates(candidates, candidate, options, inputs);
+    progress.note("poses: step 2 of 3, camera poses of " +
+                      std::to_string(candidates.base_poses.size()) + " base poses",
+                  seconds_since(begin));
     const std::vector<SensorPose> chassis = chassis_poses(candidates, inputs.robot);
     const std::vector<SensorPose> wrist = wrist_poses(candidates, inputs.robot);
+    progress.note("poses: step 3 of 3, output", seconds_since(begin));
     if (options.json) {
-        emit(options, poses_json(candidates, inputs.robot, chassis, wrist));
+        const std::string json = poses_json(candidates, inputs.robot, chassis, wrist);
+        progress.clear();
+        emit(options, json);
         return;
     }
-    std::printf("scene %s, robot %s\n", inputs.scene.name.c_str(),
-                inputs.robot.name.c_str());
-    std::printf("grid origin (%.3f, %.3f), spacing %.3f m, %d yaws\n",
-                candidates.grid_origin.x(), candidates.grid_origin.y(), options.spacing,
-                options.yaws);
-    std::printf("positions   %zu\n", candidates.positions.size());
-    std::printf("base poses  %zu\n", candidates.base_poses.size());
-    std::printf("chassis     %zu distinct camera poses\n", chassis.size());
-    std::printf("wrist       %zu camera poses (%zu postures)\n", wrist.size(),
-                inputs.robot.postures.size());
+    std::string text;
+    appendf(text, "scene %s, robot %s\n", inputs.scene.name.c_str(),
+            inputs.robot.name.c_str());
+    appendf(text, "grid origin (%.3f, %.3f), spacing %.3f m, %d yaws\n",
+            clean_zero(candidates.grid_origin.x(), 3),
+            clean_zero(candidates.grid_origin.y(), 3), options.spacing, options.yaws);
+    appendf(text, "positions   %zu\n", candidates.positions.size());
+    appendf(text, "base poses  %zu\n", candidates.base_poses.size());
+    appendf(text, "chassis     %zu distinct camera poses\n", chassis.size());
+    appendf(text, "wrist       %zu camera poses (%zu postures)\n", wrist.size(),
+            inputs.robot.postures.size());
     if (candidates.start_position >= 0) {
-        std::printf("start       (%.3f, %.3f)\n", candidates.start().x(),
-                    candidates.start().y());
+        appendf(text, "start       (%.3f, %.3f)\n", clean_zero(candidates.start().x(), 3),
+                clean_zero(candidates.start().y(), 3));
     }
-    std::printf("(--json lists every pose)\n");
+    appendf(text, "(--json lists every pose)\n");
+    progress.clear();
+    emit(options, text);
 }
 
 void setup(CLI::App& app) {
@@ -42,11 +62,12 @@ void setup(CLI::App& app) {
         "poses",
         "List the candidate sensor poses: a grid of base positions clear of every "
         "inflated obstacle, each at several headings, with the chassis camera and the "
-        "wrist camera in every inspection posture (reference-model section 4).");
+        "wrist camera in every inspection posture (docs/model.md section 4).");
     add_scene_options(*command, *options);
     add_candidate_options(*command, *options);
     add_output_options(*command, *options);
     add_out_file_option(*command, options->out);
+    add_quiet_option(*command, options->quiet);
     command->callback([options] { run(*options); });
 }
 

@@ -4,6 +4,8 @@
 #include <iostream>
 #include <thread>
 
+#include "option_checks.h"
+
 namespace deltaseek::cli {
 
 void add_scene_options(CLI::App& command, SceneOptions& options) {
@@ -28,19 +30,23 @@ void add_scene_options(CLI::App& command, SceneOptions& options) {
 }
 
 void add_candidate_options(CLI::App& command, SceneOptions& options) {
-    command.add_option("--spacing", options.spacing, "Candidate grid step, metres")
+    // 0.01 m is a sanity floor; the engine's pose-count limit bounds the rest.
+    command
+        .add_option("--spacing", options.spacing,
+                    "Candidate grid step, metres (0.01 to 1000)")
         ->capture_default_str()
-        ->check(CLI::PositiveNumber);
+        ->check(positive_in_range(0.01, 1000.0));
     command
         .add_option("--yaws", options.yaws, "Equally spaced base headings per position")
         ->capture_default_str()
-        ->check(CLI::Range(1, 360));
+        ->check(whole_in_range(1, 360));
     command
         .add_option("--room", options.room,
                     "Candidate-pose rectangle X0 Y0 X1 Y1, metres. Default: the scene's "
                     "(Hall B: 2.9 -6.2 9.9 6.3); a --manifest without it uses every "
                     "free grid position")
-        ->expected(4);
+        ->expected(4)
+        ->check(finite_in_range(-kCoordinateLimit, kCoordinateLimit));
 }
 
 void add_output_options(CLI::App& command, SceneOptions& options) {
@@ -81,7 +87,12 @@ CandidateOptions candidate_options(const SceneOptions& options, const Inputs& in
 
 void add_threads_option(CLI::App& command, int& threads) {
     command.add_option("--threads", threads, "Threads (default: every core)")
-        ->check(CLI::Range(1, 1024));
+        ->check(whole_in_range(1, 1024));
+}
+
+void add_quiet_option(CLI::App& command, bool& quiet) {
+    command.add_flag("--quiet", quiet,
+                     "No progress on stderr (shown only when stderr is a terminal)");
 }
 
 int thread_count(int requested) {
@@ -113,7 +124,33 @@ kernels::Backend backend_named(const std::string& backend) {
 }
 
 void add_out_file_option(CLI::App& command, std::string& out) {
-    command.add_option("--out", out, "Write the output to FILE instead of stdout");
+    command.add_option("--out", out,
+                       "Write the output (text, or JSON with --json) to FILE instead of "
+                       "stdout, atomically: on error FILE is left as it was");
+}
+
+void require_candidates(const CandidateSet& candidates, const CandidateOptions& options,
+                        const SceneOptions& scene, const Inputs& inputs) {
+    if (!candidates.positions.empty()) return;
+    // Blame what chose the rectangle: --room, the scene's defaults, or the manifest.
+    std::string where = inputs.scene.nominal.path;
+    std::string area = "the scene";
+    if (options.room) {
+        const std::array<double, 4>& r = *options.room;
+        area = "the room rectangle " + readable_number(r[0]) + " " +
+               readable_number(r[1]) + " " + readable_number(r[2]) + " " +
+               readable_number(r[3]);
+        if (scene.room.size() == 4) {
+            where = "--room";
+        } else if (scene.manifest.empty()) {
+            where = (scene.scene_dir.empty() ? default_scene_dir() : scene.scene_dir) +
+                    "/scene.yaml";
+        }
+    }
+    throw InputError(where, "no free candidate position in " + area + ": no point of the " +
+                                readable_number(options.spacing) + " m grid there is " +
+                                readable_number(options.inflation) +
+                                " m (the robot's radius) clear of every obstacle");
 }
 
 void emit(const SceneOptions& options, const std::string& text) {

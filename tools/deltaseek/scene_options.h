@@ -19,6 +19,7 @@ struct SceneOptions {
     std::vector<double> room;  // empty: the scene's default
     bool json = false;
     std::string out;  // --out FILE where a command writes one document
+    bool quiet = false;
 };
 
 void add_scene_options(CLI::App& command, SceneOptions& options);
@@ -27,6 +28,8 @@ void add_output_options(CLI::App& command, SceneOptions& options);
 
 // --threads T (1..1024) into `threads`; 0 stays the default, every core.
 void add_threads_option(CLI::App& command, int& threads);
+// --quiet: no progress on stderr.
+void add_quiet_option(CLI::App& command, bool& quiet);
 // The thread count to run with: `requested` when positive, else every core.
 int thread_count(int requested);
 
@@ -45,6 +48,11 @@ struct Inputs {
 Inputs load_inputs(const SceneOptions& options);
 
 CandidateOptions candidate_options(const SceneOptions& options, const Inputs& inputs);
+
+// Throws InputError (at --room, or the manifest) when `candidates`, generated with
+// `options`, holds no position: no command has anything to compute then.
+void require_candidates(const CandidateSet& candidates, const CandidateOptions& options,
+                        const SceneOptions& scene, const Inputs& inputs);
 
 // Prints a document to stdout, or writes it atomically to options.out.
 void emit(const SceneOptions& options, const std::string& text);

@@ -1,12 +1,16 @@
 // deltaseek study: the main job. Capability, routes and their scoring, path
 // statistics and the envelope, printed as a summary or written as a report.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "command_registry.h"
+#include "option_checks.h"
+#include "progress.h"
 #include "scene_options.h"
 
 namespace deltaseek::cli {
@@ -32,6 +36,10 @@ void run(const StudyCommandOptions& options) {
     if (options.start.size() == 2) {
         study_options.candidates.start_hint = {options.start[0], options.start[1]};
     }
+    // The study would refuse an empty set too; this says why, as the other commands do
+    // (generating the set is cheap beside the study).
+    require_candidates(generate_candidates(inputs.scene.nominal, study_options.candidates),
+                       study_options.candidates, options.scene, inputs);
     study_options.route.budget =
         options.budget > 0.0 ? options.budget : inputs.scene.defaults.budget;
     if (options.config != "all") {
@@ -43,15 +51,23 @@ void run(const StudyCommandOptions& options) {
     study_options.visibility.backend = backend_named(options.backend);
     study_options.visibility.threads = thread_count(options.threads);
     study_options.camera = camera_preset(inputs.robot, options.camera);
-    if (!options.quiet) {
-        study_options.progress = [begin](const std::string& line) {
-            const double ms = std::chrono::duration<double, std::milli>(
-                                  std::chrono::steady_clock::now() - begin)
-                                  .count();
-            std::fprintf(stderr, "[%7.1f ms] %s\n", ms, line.c_str());
+    // The study reports its stages, not a count within them: the line names the stage
+    // and the time so far.
+    ProgressLine progress(progress_wanted(options.quiet, stderr_is_terminal()));
+    if (progress.enabled()) {
+        const int stages = 4 + static_cast<int>(study_options.configurations.size());
+        study_options.progress = [&progress, begin, stages,
+                                  stage = 0](const std::string& line) mutable {
+            stage = std::min(stage + 1, stages);
+            progress.note("study: stage " + std::to_string(stage) + " of " +
+                              std::to_string(stages) + ", " + line,
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                        begin)
+                              .count());
         };
     }
     const StudyResult study = run_study(inputs.scene, inputs.robot, study_options);
+    progress.clear();
 
     if (!options.out_dir.empty()) {
         const FileSet files = study_files(study, inputs.scene, inputs.robot);
@@ -77,7 +93,7 @@ void setup(CLI::App& app) {
         "observes along a greedy budgeted route planned on the nominal model, which "
         "misses "
         "are capability limits and which are routing outcomes, and the drivable distance "
-        "to each first observation (reference-model sections 4-8).");
+        "to each first observation (docs/model.md sections 4-8).");
     add_scene_options(*command, options->scene);
     add_candidate_options(*command, options->scene);
     add_output_options(*command, options->scene);
@@ -92,16 +108,19 @@ void setup(CLI::App& app) {
     command
         ->add_option("--budget", options->budget,
                      "Route budget, metres (default: the scene's, 25)")
-        ->check(CLI::PositiveNumber);
+        ->check(positive_in_range(0.01, kCoordinateLimit));
     command
         ->add_option("--start", options->start,
                      "Start near X Y (default: the scene's, 6.4 4.5): the nearest "
                      "candidate position")
-        ->expected(2);
+        ->expected(2)
+        ->check(finite_in_range(-kCoordinateLimit, kCoordinateLimit));
     add_threads_option(*command, options->threads);
     add_backend_option(*command, options->backend);
     add_camera_option(*command, options->camera);
-    command->add_flag("--quiet", options->quiet, "No progress on stderr");
+    command->add_flag("--quiet", options->quiet,
+                      "No progress (shown only when stderr is a terminal) and no note of "
+                      "the files written, on stderr");
     command->callback([options] { run(*options); });
 }
 

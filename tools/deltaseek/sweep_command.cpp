@@ -1,10 +1,13 @@
 // deltaseek sweep: the exhaustive capability of each embodiment, |Q_e| per change.
+#include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <memory>
+#include <string>
 
 #include "command_registry.h"
+#include "progress.h"
 #include "scene_options.h"
+#include "text_output.h"
 
 namespace deltaseek::cli {
 namespace {
@@ -18,31 +21,54 @@ struct SweepOptions {
     std::string camera = "paper";
 };
 
-void print_table(const std::vector<Capability>& sweeps, const Scenario& scenario,
-                 std::int64_t rays, double seconds) {
-    std::printf("%-26s %-10s %-11s", "change", "class", "type");
-    for (const Capability& c : sweeps) {
-        std::printf(" %9s/%-5zu %6s", to_string(c.sensor), c.poses.size(), "best V");
+int width_of(std::size_t value) { return static_cast<int>(std::to_string(value).size()); }
+
+// Column widths come from the data, so the table stays aligned for any id length and
+// any pose count; the minimums are those of the default scene's table.
+std::string sweep_table(const std::vector<Capability>& sweeps, const Scenario& scenario,
+                        std::int64_t rays, double seconds) {
+    int id_width = 26, class_width = 10, type_width = 11, count_width = 5;
+    for (const Change& change : scenario.changes) {
+        id_width = std::max(id_width, static_cast<int>(change.id.size()));
+        class_width =
+            std::max(class_width, static_cast<int>(change.observability_class.size()));
+        type_width =
+            std::max(type_width, static_cast<int>(std::string(to_string(change.type)).size()));
     }
-    std::printf("\n");
+    for (const Capability& c : sweeps) count_width = std::max(count_width, width_of(c.poses.size()));
+    const int sensor_width = 9;
+    const int column_width = sensor_width + 1 + count_width;
+
+    std::string text;
+    appendf(text, "%-*s %-*s %-*s", id_width, "change", class_width, "class", type_width,
+            "type");
+    for (const Capability& c : sweeps) {
+        appendf(text, " %*s/%-*zu %6s", sensor_width, to_string(c.sensor), count_width,
+                c.poses.size(), "best V");
+    }
+    appendf(text, "\n");
     for (std::size_t i = 0; i < scenario.changes.size(); ++i) {
         const Change& change = scenario.changes[i];
-        std::printf("%-26s %-10s %-11s", change.id.c_str(),
-                    change.observability_class.c_str(), to_string(change.type));
+        appendf(text, "%-*s %-*s %-*s", id_width, change.id.c_str(), class_width,
+                change.observability_class.c_str(), type_width, to_string(change.type));
         for (const Capability& c : sweeps) {
-            std::printf(" %15d %6.4f", c.admissible_counts[i], c.best[i]);
+            appendf(text, " %*d %6.4f", column_width, c.admissible_counts[i],
+                    clean_zero(c.best[i], 4));
         }
-        std::printf("\n");
+        appendf(text, "\n");
     }
-    std::printf(
-        "counts are distinct poses with V >= %.2f; %lld occlusion rays in %.1f ms\n",
-        kAdmissibleVisibility, static_cast<long long>(rays), 1000.0 * seconds);
+    appendf(text,
+            "counts are distinct poses with V >= %.2f; %lld occlusion rays in %.1f ms\n",
+            kAdmissibleVisibility, static_cast<long long>(rays), 1000.0 * seconds);
+    return text;
 }
 
 void run(const SweepOptions& options) {
+    ProgressLine progress(progress_wanted(options.scene.quiet, stderr_is_terminal()));
     const Inputs inputs = load_inputs(options.scene);
-    const CandidateSet candidates = generate_candidates(
-        inputs.scene.nominal, candidate_options(options.scene, inputs));
+    const CandidateOptions candidate = candidate_options(options.scene, inputs);
+    const CandidateSet candidates = generate_candidates(inputs.scene.nominal, candidate);
+    require_candidates(candidates, candidate, options.scene, inputs);
     const CameraIntrinsics camera = camera_preset(inputs.robot, options.camera);
     VisibilityOptions visibility;
     visibility.backend = backend_named(options.backend);
@@ -53,11 +79,19 @@ void run(const SweepOptions& options) {
     std::vector<Capability> sweeps;
     for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
         if (options.sensor != "both" && options.sensor != to_string(sensor)) continue;
+        progress.start(std::string("sweep ") + to_string(sensor) + " poses");
+        SweepProgress report;
+        if (progress.enabled()) {
+            report = [&progress](std::int64_t done, std::int64_t total) {
+                progress.update(done, total);
+            };
+        }
         sweeps.push_back(sweep_capability(inputs.scene, inputs.robot, candidates, sensor,
-                                          actual, camera));
+                                          actual, camera, report));
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    progress.clear();
 
     if (!options.matrix.empty()) {
         write_file_atomically(options.matrix,
@@ -70,7 +104,7 @@ void run(const SweepOptions& options) {
     }
     std::int64_t rays = 0;
     for (const Capability& c : sweeps) rays += c.stats.rays;
-    print_table(sweeps, inputs.scene.scenario, rays, seconds);
+    emit(options.scene, sweep_table(sweeps, inputs.scene.scenario, rays, seconds));
 }
 
 void setup(CLI::App& app) {
@@ -79,7 +113,7 @@ void setup(CLI::App& app) {
         "sweep",
         "Exhaustive capability: for every change, the number of distinct sensor poses "
         "that observe it admissibly (V >= 0.05) and the best V, by ray tracing every "
-        "candidate pose against the as-built scene (reference-model section 5).");
+        "candidate pose against the as-built scene (docs/model.md section 5).");
     add_scene_options(*command, options->scene);
     add_candidate_options(*command, options->scene);
     add_output_options(*command, options->scene);
@@ -92,6 +126,7 @@ void setup(CLI::App& app) {
                         "Also write the pose x change V matrix to FILE (CSV)");
     add_camera_option(*command, options->camera);
     add_out_file_option(*command, options->scene.out);
+    add_quiet_option(*command, options->scene.quiet);
     command->callback([options] { run(*options); });
 }
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -50,9 +52,18 @@ struct Capability {
     kernels::KernelStats stats;
 };
 
+// Poses done so far and in all, for a progress display.
+using SweepProgress = std::function<void(std::int64_t done, std::int64_t total)>;
+
+// `progress`, when set, is called on the calling thread (never from a worker) after
+// each batch of poses (first with done == 0, last with done == total); the poses are then
+// traced in batches of at least 256, which changes neither the counts nor V (each
+// pose's column is computed on its own) and sums the kernel statistics over the
+// batches. Unset (the default), all poses go to the kernel at once.
 Capability sweep_capability(const SceneBundle& bundle, const Robot& robot,
                             const CandidateSet& candidates, Sensor sensor,
                             const VisibilityEngine& actual,
-                            const CameraIntrinsics& intrinsics);
+                            const CameraIntrinsics& intrinsics,
+                            const SweepProgress& progress = {});
 
 }  // namespace deltaseek

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <span>
 
 #include <Eigen/Core>
@@ -28,6 +30,11 @@ struct PathStatisticsOptions {
     // OpenMP threads over the source positions i (one distance field each). The
     // figures do not depend on it. Must be at least 1.
     int threads = 1;
+    // Sources done so far and in all, for a progress display; unset for none. Called
+    // with done == 0 first and done == total last, from the calling thread only (in a
+    // parallel run, OpenMP thread 0 reports the shared count after each of its
+    // sources). What it throws is rethrown; the figures do not depend on it.
+    std::function<void(std::int64_t done, std::int64_t total)> progress = {};
 };
 
 // Pairs are taken i-major (i = 0, 1, ...; j = i + 1, ...), one distance field per

@@ -1,5 +1,8 @@
 #include "deltaseek/path_statistics.h"
 
+#include <omp.h>
+
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <optional>
@@ -29,6 +32,9 @@ PathStatistics path_statistics(std::span<const Eigen::Vector2d> positions,
     std::vector<std::vector<std::optional<double>>> drivable(sources);
     std::vector<std::exception_ptr> failure(sources);
     const long long count = static_cast<long long>(sources);
+    const auto& progress = options.progress;
+    std::atomic<long long> done{0};
+    if (progress) progress(0, count);
     // Dynamic schedule: the fields cost the same, but the cache may hold some.
 #pragma omp parallel for schedule(dynamic, 1) \
     num_threads(options.threads) if (options.threads > 1 && count > 1)
@@ -36,10 +42,17 @@ PathStatistics path_statistics(std::span<const Eigen::Vector2d> positions,
         const std::size_t i = static_cast<std::size_t>(s);
         try {
             drivable[i] = distance.distances_from(positions[i], positions.subspan(i + 1));
+            // Thread 0 is the calling thread: the callback never runs on two threads,
+            // and what it throws is rethrown below like a failed field.
+            const long long finished = done.fetch_add(1, std::memory_order_relaxed) + 1;
+            if (progress && omp_get_thread_num() == 0 && finished < count) {
+                progress(finished, count);
+            }
         } catch (...) {
             failure[i] = std::current_exception();
         }
     }
+    if (progress && count > 0) progress(count, count);
     for (const std::exception_ptr& e : failure) {
         if (e) std::rethrow_exception(e);  // the lowest source's, as a serial run would
     }

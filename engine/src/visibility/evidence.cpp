@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <span>
 #include <unordered_map>
 
 #include "deltaseek/capability.h"
@@ -70,7 +71,8 @@ Eigen::MatrixXd evidence_visibility(const std::vector<ChangeEvidence>& evidence,
 Capability sweep_capability(const SceneBundle& bundle, const Robot& robot,
                             const CandidateSet& candidates, Sensor sensor,
                             const VisibilityEngine& actual,
-                            const CameraIntrinsics& intrinsics) {
+                            const CameraIntrinsics& intrinsics,
+                            const SweepProgress& progress) {
     Capability capability;
     capability.sensor = sensor;
     capability.poses = sensor == Sensor::kChassis ? chassis_poses(candidates, robot)
@@ -80,8 +82,32 @@ Capability sweep_capability(const SceneBundle& bundle, const Robot& robot,
     for (const SensorPose& pose : capability.poses)
         cameras.push_back(pose.world_from_camera);
     const std::vector<ChangeEvidence> evidence = change_evidence(bundle, actual);
-    capability.visibility = evidence_visibility(
-        evidence, actual, cameras, camera_model(intrinsics), &capability.stats);
+    const kernels::CameraModel model = camera_model(intrinsics);
+    if (!progress) {
+        capability.visibility =
+            evidence_visibility(evidence, actual, cameras, model, &capability.stats);
+    } else {
+        // About 200 updates, each batch large enough to keep every thread busy.
+        const std::size_t total = cameras.size();
+        const std::size_t batch = std::max<std::size_t>(256, (total + 199) / 200);
+        capability.visibility = Eigen::MatrixXd::Zero(evidence.size(), total);
+        progress(0, static_cast<std::int64_t>(total));
+        for (std::size_t begin = 0; begin < total; begin += batch) {
+            const std::size_t size = std::min(batch, total - begin);
+            kernels::KernelStats stats;
+            capability.visibility.middleCols(static_cast<Eigen::Index>(begin),
+                                             static_cast<Eigen::Index>(size)) =
+                evidence_visibility(evidence, actual,
+                                    std::span(cameras).subspan(begin, size), model,
+                                    &stats);
+            capability.stats.candidate_samples += stats.candidate_samples;
+            capability.stats.surviving_samples += stats.surviving_samples;
+            capability.stats.rays += stats.rays;
+            capability.stats.rejected_targets += stats.rejected_targets;
+            progress(static_cast<std::int64_t>(begin + size),
+                     static_cast<std::int64_t>(total));
+        }
+    }
     for (int c = 0; c < capability.visibility.rows(); ++c) {
         int admissible = 0;
         double best = 0.0;

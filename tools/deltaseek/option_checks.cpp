@@ -1,0 +1,81 @@
+#include "option_checks.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+
+namespace deltaseek::cli {
+namespace {
+
+std::string got(const std::string& text) { return ", got '" + text + "'"; }
+
+// The whole text as a double (strtod: "nan", "inf" and overflow to inf included).
+std::optional<double> parse_number(const std::string& text) {
+    if (text.empty()) return std::nullopt;
+    char* end = nullptr;
+    const double value = std::strtod(text.c_str(), &end);
+    if (end == text.c_str() || *end != '\0') return std::nullopt;
+    return value;
+}
+
+}  // namespace
+
+std::string readable_number(double value) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.6g", value);
+    return buffer;
+}
+
+CLI::Validator finite_in_range(double lo, double hi) {
+    const std::string range = readable_number(lo) + " to " + readable_number(hi);
+    return CLI::Validator(
+        [lo, hi](std::string& text) -> std::string {
+            const std::optional<double> value = parse_number(text);
+            if (!value) return "must be a number" + got(text);
+            if (!std::isfinite(*value)) return "must be a finite number" + got(text);
+            if (*value < lo || *value > hi) {
+                return "must be between " + readable_number(lo) + " and " +
+                       readable_number(hi) + got(text);
+            }
+            return {};
+        },
+        range);
+}
+
+CLI::Validator positive_in_range(double min, double max) {
+    const std::string range = readable_number(min) + " to " + readable_number(max);
+    return CLI::Validator(
+        [min, max](std::string& text) -> std::string {
+            const std::optional<double> value = parse_number(text);
+            if (!value) return "must be a number" + got(text);
+            if (!std::isfinite(*value) || !(*value > 0.0)) {
+                return "must be a positive finite number" + got(text);
+            }
+            if (*value < min) return "must be at least " + readable_number(min) + got(text);
+            if (*value > max) return "must be at most " + readable_number(max) + got(text);
+            return {};
+        },
+        range);
+}
+
+CLI::Validator whole_in_range(long long lo, long long hi) {
+    const std::string range = std::to_string(lo) + " to " + std::to_string(hi);
+    return CLI::Validator(
+        [lo, hi](std::string& text) -> std::string {
+            const std::string message = "must be a whole number from " +
+                                        std::to_string(lo) + " to " + std::to_string(hi) +
+                                        got(text);
+            if (text.empty()) return message;
+            char* end = nullptr;
+            errno = 0;
+            const long long value = std::strtoll(text.c_str(), &end, 10);
+            if (end == text.c_str() || *end != '\0' || errno == ERANGE) return message;
+            if (value < lo || value > hi) return message;
+            return {};
+        },
+        range);
+}
+
+}  // namespace deltaseek::cli
