@@ -1,4 +1,5 @@
 // The sweep, paths and study commands' contracts.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -86,8 +87,10 @@ TEST(CliStudy, JsonContractAndOutFolder) {
     const std::string out = std::filesystem::path(dir).parent_path().string();
     const auto result = deltaseek("study --json --out " + out);
     ASSERT_EQ(result.status, 0) << result.err;
-    EXPECT_NE(result.err.find("capability sweep"), std::string::npos)
-        << "progress on stderr";
+    // No progress off a terminal: stderr holds only the note of the files written.
+    EXPECT_EQ(result.err.find("capability sweep"), std::string::npos) << result.err;
+    EXPECT_EQ(result.err.rfind("wrote ", 0), 0u) << result.err;
+    EXPECT_EQ(std::count(result.err.begin(), result.err.end(), '\n'), 1) << result.err;
     const auto doc = nlohmann::json::parse(result.out);
     const auto& chassis = doc["configurations"]["chassis"];
     ASSERT_EQ(chassis.size(), 8u);

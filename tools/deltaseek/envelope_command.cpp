@@ -42,22 +42,25 @@ void run(const EnvelopeOptions& options) {
             "chassis", z(report.chassis.height), clean_zero(report.chassis.pitch, 3),
             z(report.chassis.reach), z(report.chassis.numeric_reach));
     for (const CameraEnvelope& e : report.wrist) {
-        appendf(text,
-                "  wrist %-6s height %.4f m  pitch %+.3f rad  reaches z = %.4f m (numeric "
-                "%.4f)\n",
-                e.name.c_str(), z(e.height), clean_zero(e.pitch, 3), z(e.reach),
-                z(e.numeric_reach));
+        appendf(
+            text,
+            "  wrist %-6s height %.4f m  pitch %+.3f rad  reaches z = %.4f m (numeric "
+            "%.4f)\n",
+            e.name.c_str(), z(e.height), clean_zero(e.pitch, 3), z(e.reach),
+            z(e.numeric_reach));
     }
     appendf(text, "wrist reach %.4f m\n", z(report.wrist_reach));
     if (report.ceiling) {
         appendf(text, "ceiling     %.4f m (lowest underside of the ceiling elements)\n",
                 z(*report.ceiling));
-        appendf(text, "wrist-only band %.4f m between the chassis reach and the ceiling\n",
+        appendf(text,
+                "wrist-only band %.4f m between the chassis reach and the ceiling\n",
                 z(*report.band));
     }
     for (const HeightChange& h : report.height_changes) {
         appendf(text, "change %-20s bottom %.4f m, %.1f mm %s the chassis reach\n",
-                h.id.c_str(), z(h.bottom), clean_zero(1000.0 * std::abs(h.above_chassis), 1),
+                h.id.c_str(), z(h.bottom),
+                clean_zero(1000.0 * std::abs(h.above_chassis), 1),
                 h.above_chassis >= 0.0 ? "above" : "below");
     }
     appendf(text, "closed form vs numeric far-plane sampling: max error %.2e m\n",

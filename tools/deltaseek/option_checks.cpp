@@ -53,8 +53,10 @@ CLI::Validator positive_in_range(double min, double max) {
             if (!std::isfinite(*value) || !(*value > 0.0)) {
                 return "must be a positive finite number" + got(text);
             }
-            if (*value < min) return "must be at least " + readable_number(min) + got(text);
-            if (*value > max) return "must be at most " + readable_number(max) + got(text);
+            if (*value < min)
+                return "must be at least " + readable_number(min) + got(text);
+            if (*value > max)
+                return "must be at most " + readable_number(max) + got(text);
             return {};
         },
         range);

@@ -36,7 +36,8 @@ void run(const PathsOptions& options) {
             progress.update(done, total);
         };
     }
-    const PathStatistics stats = path_statistics(candidates.positions, distance, statistics);
+    const PathStatistics stats =
+        path_statistics(candidates.positions, distance, statistics);
     progress.clear();
     if (options.scene.json) {
         emit(options.scene, paths_json(stats));

@@ -12,7 +12,8 @@ namespace deltaseek::cli {
 namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point begin) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
+        .count();
 }
 
 void run(const SceneOptions& options) {

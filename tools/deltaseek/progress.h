@@ -50,8 +50,8 @@ inline std::string format_progress(const std::string& label, std::int64_t done,
     if (done <= 0 || done * 100 < total || elapsed_seconds < 0.5) {
         return line + ", estimating time left";
     }
-    const double left = elapsed_seconds * static_cast<double>(total - done) /
-                        static_cast<double>(done);
+    const double left =
+        elapsed_seconds * static_cast<double>(total - done) / static_cast<double>(done);
     return line + ", about " + format_duration(left) + " left";
 }
 

@@ -147,9 +147,9 @@ void require_candidates(const CandidateSet& candidates, const CandidateOptions& 
                     "/scene.yaml";
         }
     }
-    throw InputError(where, "no free candidate position in " + area + ": no point of the " +
-                                readable_number(options.spacing) + " m grid there is " +
-                                readable_number(options.inflation) +
+    throw InputError(where, "no free candidate position in " + area +
+                                ": no point of the " + readable_number(options.spacing) +
+                                " m grid there is " + readable_number(options.inflation) +
                                 " m (the robot's radius) clear of every obstacle");
 }
 

@@ -38,8 +38,9 @@ void run(const StudyCommandOptions& options) {
     }
     // The study would refuse an empty set too; this says why, as the other commands do
     // (generating the set is cheap beside the study).
-    require_candidates(generate_candidates(inputs.scene.nominal, study_options.candidates),
-                       study_options.candidates, options.scene, inputs);
+    require_candidates(
+        generate_candidates(inputs.scene.nominal, study_options.candidates),
+        study_options.candidates, options.scene, inputs);
     study_options.route.budget =
         options.budget > 0.0 ? options.budget : inputs.scene.defaults.budget;
     if (options.config != "all") {
@@ -59,11 +60,11 @@ void run(const StudyCommandOptions& options) {
         study_options.progress = [&progress, begin, stages,
                                   stage = 0](const std::string& line) mutable {
             stage = std::min(stage + 1, stages);
-            progress.note("study: stage " + std::to_string(stage) + " of " +
-                              std::to_string(stages) + ", " + line,
-                          std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                        begin)
-                              .count());
+            progress.note(
+                "study: stage " + std::to_string(stage) + " of " +
+                    std::to_string(stages) + ", " + line,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
+                    .count());
         };
     }
     const StudyResult study = run_study(inputs.scene, inputs.robot, study_options);

@@ -32,10 +32,11 @@ std::string sweep_table(const std::vector<Capability>& sweeps, const Scenario& s
         id_width = std::max(id_width, static_cast<int>(change.id.size()));
         class_width =
             std::max(class_width, static_cast<int>(change.observability_class.size()));
-        type_width =
-            std::max(type_width, static_cast<int>(std::string(to_string(change.type)).size()));
+        type_width = std::max(
+            type_width, static_cast<int>(std::string(to_string(change.type)).size()));
     }
-    for (const Capability& c : sweeps) count_width = std::max(count_width, width_of(c.poses.size()));
+    for (const Capability& c : sweeps)
+        count_width = std::max(count_width, width_of(c.poses.size()));
     const int sensor_width = 9;
     const int column_width = sensor_width + 1 + count_width;
 

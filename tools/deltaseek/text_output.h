@@ -25,7 +25,8 @@ inline double clean_zero(double value, int decimals) {
 #if defined(__GNUC__)
 __attribute__((format(printf, 2, 3)))
 #endif
-inline void appendf(std::string& out, const char* format, ...) {
+inline void
+appendf(std::string& out, const char* format, ...) {
     va_list args;
     va_start(args, format);
     va_list copy;
@@ -35,7 +36,8 @@ inline void appendf(std::string& out, const char* format, ...) {
     if (size > 0) {
         const std::size_t old = out.size();
         out.resize(old + static_cast<std::size_t>(size) + 1);
-        std::vsnprintf(out.data() + old, static_cast<std::size_t>(size) + 1, format, args);
+        std::vsnprintf(out.data() + old, static_cast<std::size_t>(size) + 1, format,
+                       args);
         out.resize(old + static_cast<std::size_t>(size));
     }
     va_end(args);

@@ -35,7 +35,7 @@ PathStatistics path_statistics(std::span<const Eigen::Vector2d> positions,
     const auto& progress = options.progress;
     std::atomic<long long> done{0};
     if (progress) progress(0, count);
-    // Dynamic schedule: the fields cost the same, but the cache may hold some.
+        // Dynamic schedule: the fields cost the same, but the cache may hold some.
 #pragma omp parallel for schedule(dynamic, 1) \
     num_threads(options.threads) if (options.threads > 1 && count > 1)
     for (long long s = 0; s < count; ++s) {
