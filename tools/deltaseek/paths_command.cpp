@@ -74,9 +74,7 @@ void setup(CLI::App& app) {
     add_scene_options(*command, options->scene);
     add_candidate_options(*command, options->scene);
     add_output_options(*command, options->scene);
-    command
-        ->add_option("--resolution", options->resolution,
-                     "Grid cell size, metres (0.01 to 10)")
+    command->add_option("--resolution", options->resolution, "Grid cell size, metres")
         ->capture_default_str()
         ->check(positive_in_range(0.01, 10.0));
     add_threads_option(*command, options->threads);

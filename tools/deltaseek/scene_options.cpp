@@ -31,9 +31,7 @@ void add_scene_options(CLI::App& command, SceneOptions& options) {
 
 void add_candidate_options(CLI::App& command, SceneOptions& options) {
     // 0.01 m is a sanity floor; the engine's pose-count limit bounds the rest.
-    command
-        .add_option("--spacing", options.spacing,
-                    "Candidate grid step, metres (0.01 to 1000)")
+    command.add_option("--spacing", options.spacing, "Candidate grid step, metres")
         ->capture_default_str()
         ->check(positive_in_range(0.01, 1000.0));
     command
