@@ -192,6 +192,14 @@ TEST(CliOptions, ProgressOnATerminalUnlessQuiet) {
     ASSERT_EQ(result.status, 0) << result.out;
     EXPECT_NE(result.out.find("paths: distance fields: 0% (0 of 59)"), std::string::npos)
         << result.out;
+    result = on_terminal("study --config chassis");
+    ASSERT_EQ(result.status, 0) << result.out;
+    EXPECT_NE(result.out.find("study: 0% (stage 1 of 5), candidates: 60 positions"),
+              std::string::npos)
+        << result.out;
+    EXPECT_NE(result.out.find("study: 80% (stage 5 of 5), route chassis"),
+              std::string::npos)
+        << result.out;
     for (const char* quiet : {"sweep --sensor chassis --quiet", "paths --quiet",
                               "poses --quiet", "study --quiet"}) {
         result = on_terminal(quiet);

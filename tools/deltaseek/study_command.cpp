@@ -52,8 +52,8 @@ void run(const StudyCommandOptions& options) {
     study_options.visibility.backend = backend_named(options.backend);
     study_options.visibility.threads = thread_count(options.threads);
     study_options.camera = camera_preset(inputs.robot, options.camera);
-    // The study reports its stages, not a count within them: the line names the stage
-    // and the time so far.
+    // The study reports stages, not a count within them: the line gives the share of
+    // the stages before this one, names this one and the time so far.
     ProgressLine progress(progress_wanted(options.quiet, stderr_is_terminal()));
     if (progress.enabled()) {
         const int stages = 4 + static_cast<int>(study_options.configurations.size());
@@ -61,8 +61,9 @@ void run(const StudyCommandOptions& options) {
                                   stage = 0](const std::string& line) mutable {
             stage = std::min(stage + 1, stages);
             progress.note(
-                "study: stage " + std::to_string(stage) + " of " +
-                    std::to_string(stages) + ", " + line,
+                "study: " + std::to_string(100 * (stage - 1) / stages) + "% (stage " +
+                    std::to_string(stage) + " of " + std::to_string(stages) + "), " +
+                    line,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
                     .count());
         };
