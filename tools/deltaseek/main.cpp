@@ -11,6 +11,26 @@
 
 #include "command_registry.h"
 
+namespace {
+
+// Every message the user sees is one line: line breaks inside become "; ".
+std::string one_line(const std::string& message) {
+    std::string line;
+    bool gap = false;
+    for (const char c : message) {
+        if (c == '\n' || c == '\r') {
+            gap = !line.empty();
+            continue;
+        }
+        if (gap) line += "; ";
+        gap = false;
+        line += c;
+    }
+    return line;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     CLI::App app{
         "deltaseek: which sensor poses of a mobile manipulator can see each change in a "
@@ -22,6 +42,10 @@ int main(int argc, char** argv) {
     version.pop_back();  // CLI11 ends the line itself
     app.set_version_flag("--version", version,
                          "Print the version, the git commit and the library versions");
+    // One line per error, without CLI11's "Run with --help for more information.";
+    // set before the commands are added, which copy it.
+    app.failure_message(
+        [](const CLI::App*, const CLI::Error& e) { return one_line(e.what()) + "\n"; });
     deltaseek::cli::add_registered_commands(app);
     try {
         app.parse(argc, argv);
@@ -35,10 +59,10 @@ int main(int argc, char** argv) {
         app.exit(e);
         return 2;
     } catch (const deltaseek::InputError& e) {
-        std::cerr << e.what() << "\n";
+        std::cerr << one_line(e.what()) << "\n";
         return 2;
     } catch (const std::exception& e) {
-        std::cerr << "deltaseek: error: " << e.what() << "\n";
+        std::cerr << "deltaseek: error: " << one_line(e.what()) << "\n";
         return 1;
     }
     return 0;
