@@ -516,15 +516,19 @@ def run(cli, args, timeout):
             "seconds": round(time.monotonic() - start, 2)}
 
 
+# PATH is the path as the user gave it: any bytes but blanks and line breaks (a mutated
+# file name can hold control characters, which Python's \S would refuse).
 ONE_LINE = [
-    re.compile(r"^\S*[/.]\S*:\d+(?::\d+)?: \S.*$"),  # PATH:LINE: what (PATH:LINE:COL too)
-    re.compile(r"^\S*[/.]\S*: \S.*$"),  # PATH: what
+    re.compile(r"^[^ \t\r\n]*[/.][^ \t\r\n]*:\d+(?::\d+)?: \S.*$"),  # PATH:LINE: what
+    re.compile(r"^[^ \t\r\n]*[/.][^ \t\r\n]*: \S.*$"),  # PATH: what
     re.compile(r"^--[A-Za-z0-9][A-Za-z0-9-]*: \S.*$"),  # --option: what
 ]
 STD_EXCEPTION = re.compile(
     r"std::|basic_string|vector::|_M_|\bsto[difl]l?\b|map::at|bad_optional|bad_variant|"
-    r"yaml-cpp|terminate called|bad_array_new_length|out_of_range|invalid_argument")
-OOM = re.compile(r"bad_alloc|out of memory|Cannot allocate memory|std::length_error")
+    r"yaml-cpp|terminate called|bad_array_new_length|out_of_range|invalid_argument|"
+    r"json\.exception")
+OOM = re.compile(r"bad_alloc|out of memory|Cannot allocate memory|std::length_error|"
+                 r"larger than max_size")
 NON_FINITE_OUT = re.compile(r"(?i)(?<![\w.])-?(nan|inf|infinity)(?![\w])")
 
 
@@ -643,6 +647,8 @@ def main():
     parser.add_argument("--examples", default=None,
                         help="folder for example failing inputs (a few per kind and column)")
     parser.add_argument("--examples-per-column", type=int, default=3)
+    parser.add_argument("--case", action="append", default=[], metavar="KIND:N",
+                        help="run only case N of KIND (repeatable; for checking a fix)")
     parser.add_argument("--quiet", action="store_true")
     opts = parser.parse_args()
 
@@ -657,7 +663,14 @@ def main():
         kinds.remove("ifc_ers")
     jobs = []
     counts = {}
-    for kind in kinds:
+    for spec in opts.case:
+        kind, _, number = spec.partition(":")
+        if kind not in KINDS or not number.isdigit():
+            parser.error("--case needs KIND:N, got %s" % spec)
+        jobs.append((kind, opts.seed, int(number)))
+    if jobs:
+        kinds = [k for k in KINDS if any(j[0] == k for j in jobs)]
+    for kind in kinds if not jobs else []:
         n = opts.cases
         if kind == "cli":
             n = len(cli_cases()) if opts.cases >= len(cli_cases()) else opts.cases
@@ -669,16 +682,19 @@ def main():
     table = {k: {c: 0 for c in COLUMNS} for k in kinds}
     done = {k: 0 for k in kinds}
     examples = []
+    detail = []
     kept = {}
     began = time.monotonic()
     mem = int(opts.mem_gb * (1 << 30)) if opts.mem_gb > 0 else 0
     with multiprocessing.Pool(opts.workers, worker_init, (cli, opts.timeout, mem, ers)) as pool:
         for n, rec in enumerate(pool.imap(run_case, jobs, chunksize=1), 1):
             done[rec["kind"]] += 1
+            detail.append([rec["kind"], rec["index"], rec["mutation"], rec["rc"],
+                           rec["seconds"], rec["column"]])
             if rec["column"]:
                 table[rec["kind"]][rec["column"]] += 1
                 key = (rec["kind"], rec["column"])
-                if opts.examples and kept.get(key, 0) < opts.examples_per_column:
+                if opts.examples and (opts.case or kept.get(key, 0) < opts.examples_per_column):
                     kept[key] = kept.get(key, 0) + 1
                     save_example(opts.examples, rec)
                     examples.append({k: v for k, v in rec.items() if k != "inputs"})
@@ -698,6 +714,8 @@ def main():
         "elapsed_s": round(time.monotonic() - began, 1),
         "table": table, "failures": sum(sum(v.values()) for v in table.values()),
         "examples": examples,
+        "cases_detail": {"columns": ["kind", "index", "mutation", "exit", "seconds", "column"],
+                         "rows": detail},
     }
     if opts.md:
         with open(opts.md, "w") as f:
