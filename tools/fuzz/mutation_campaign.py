@@ -677,7 +677,12 @@ def main():
         if kind == "ifc_ers" and opts.ers_cases is not None:
             n = opts.ers_cases
         counts[kind] = n
-        jobs += [(kind, opts.seed, i) for i in range(n)]
+        if kind == "cli":
+            # Fewer cases than the list: spread them over it, so every command is tried.
+            total = len(cli_cases())
+            jobs += [(kind, opts.seed, i * total // n) for i in range(n)]
+        else:
+            jobs += [(kind, opts.seed, i) for i in range(n)]
 
     table = {k: {c: 0 for c in COLUMNS} for k in kinds}
     done = {k: 0 for k in kinds}
