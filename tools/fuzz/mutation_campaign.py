@@ -634,6 +634,8 @@ def main():
     parser.add_argument("--cli", required=True, help="the built deltaseek binary")
     parser.add_argument("--seed", type=int, default=9)
     parser.add_argument("--cases", type=int, default=3000, help="cases per input kind")
+    parser.add_argument("--first", type=int, default=0,
+                        help="number of the first case (to split a campaign into runs)")
     parser.add_argument("--ers-cases", type=int, default=None,
                         help="cases of the ERS kind (default: --cases)")
     parser.add_argument("--workers", type=int, default=2)
@@ -682,7 +684,7 @@ def main():
             total = len(cli_cases())
             jobs += [(kind, opts.seed, i * total // n) for i in range(n)]
         else:
-            jobs += [(kind, opts.seed, i) for i in range(n)]
+            jobs += [(kind, opts.seed, i) for i in range(opts.first, opts.first + n)]
 
     table = {k: {c: 0 for c in COLUMNS} for k in kinds}
     done = {k: 0 for k in kinds}
