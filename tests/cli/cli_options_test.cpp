@@ -90,12 +90,16 @@ TEST(CliOptions, AbsurdValuesAreRejectedWithReadableBounds) {
 TEST(CliOptions, ParserErrorsAreOneLine) {
     expect_rejected({
         {"poses --room 1 2 3", "--room: At least 4 required but received 3"},
-        {"poses --bogus", "The following argument was not expected: --bogus"},
+        {"poses --bogus", "deltaseek: The following argument was not expected: --bogus"},
+        {"sweep --yaws 1 1", "deltaseek: The following argument was not expected: 1"},
         {"sweep --sensor tail", "--sensor: tail not in {chassis,wrist,both}"},
     });
     const auto result = deltaseek("");
     EXPECT_EQ(result.status, 2);
-    EXPECT_EQ(result.err, "A subcommand is required\n");
+    EXPECT_EQ(result.err, "deltaseek: A subcommand is required\n");
+    const auto missing = deltaseek("import --out x");
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_EQ(missing.err, "--ifc: is required\n");
 }
 
 TEST(CliOptions, EmptyCandidateSetIsAnInputError) {

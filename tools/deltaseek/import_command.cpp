@@ -1,12 +1,8 @@
 // deltaseek import: an IFC2X3 file -> a scene folder (manifest + meshes).
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <system_error>
 #include <vector>
 
 #include <deltaseek/deltaseek.h>
@@ -15,6 +11,7 @@
 #include <deltaseek/mesh_io.h>
 
 #include "command_registry.h"
+#include "option_checks.h"
 
 namespace deltaseek::cli {
 namespace {
@@ -35,44 +32,14 @@ struct ImportOptions {
     bool quiet = false;
 };
 
-void write_bytes(const fs::path& path, const std::string& bytes) {
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    out.flush();
-    if (!out) throw InputError(path.string(), "cannot write");
-}
-
-// Moves everything in `staging` into `target` (created if missing); an entry of
-// the same name is replaced.
-void commit(const fs::path& staging, const fs::path& target) {
-    std::error_code ec;
-    if (!fs::exists(target, ec)) {
-        fs::rename(staging, target, ec);
-        if (ec)
-            throw InputError(target.string(),
-                             "cannot create the output folder: " + ec.message());
-        return;
-    }
-    if (!fs::is_directory(target, ec)) {
-        throw InputError(target.string(), "--out exists and is not a folder");
-    }
-    for (const fs::directory_entry& entry : fs::directory_iterator(staging)) {
-        const fs::path destination = target / entry.path().filename();
-        fs::remove_all(destination, ec);
-        fs::rename(entry.path(), destination, ec);
-        if (ec) throw InputError(destination.string(), "cannot write: " + ec.message());
-    }
-    fs::remove_all(staging, ec);
-}
-
 void run(const ImportOptions& options) {
-    IfcImportOptions import;
+    IfcImportOptions settings;
     if (options.geometry == "obb")
-        import.geometry = IfcGeometry::kObb;
+        settings.geometry = IfcGeometry::kObb;
     else if (options.geometry == "aabb")
-        import.geometry = IfcGeometry::kAabb;
+        settings.geometry = IfcGeometry::kAabb;
     else
-        import.geometry = IfcGeometry::kMesh;
+        settings.geometry = IfcGeometry::kMesh;
     if (options.room.empty() != options.z.empty()) {
         throw InputError("--room", "--room X0 Y0 X1 Y1 and --z Z0 Z1 go together");
     }
@@ -86,55 +53,41 @@ void run(const ImportOptions& options) {
         room.id = options.room_id;
         room.bounds = {r[0], r[1], r[2], r[3]};
         room.z_range = {options.z[0], options.z[1]};
-        import.room = room;
+        settings.room = room;
     }
-    import.min_cut_extent = options.min_cut_extent;
-    import.overlay = options.overlay;
-    import.exclude_classes = options.exclude_classes;
+    settings.min_cut_extent = options.min_cut_extent;
+    settings.overlay = options.overlay;
+    settings.exclude_classes = options.exclude_classes;
     if (!options.quiet) {
-        import.progress = [](const std::string& line) {
+        settings.progress = [](const std::string& line) {
             std::cerr << "import: " << line << "\n";
-    };
-}
-const fs::path target(options.out);
-const fs::path parent = target.has_parent_path() ? target.parent_path() : fs::path(".");
-std::error_code ec;
-if (!fs::is_directory(parent, ec)) {
-    throw InputError(options.out,
-                     "cannot write: folder '" + parent.string() + "' does not exist");
-}
+        };
+    }
+    IfcImportResult result = import_ifc(options.ifc, settings);
+    for (const std::string& warning : result.warnings) std::cerr << warning << "\n";
 
-IfcImportResult result = import_ifc(options.ifc, import);
-for (const std::string& warning : result.warnings) std::cerr << warning << "\n";
-
-const fs::path staging =
-    parent / ("." + target.filename().string() + ".import-" + std::to_string(::getpid()));
-fs::remove_all(staging, ec);
-try {
-    fs::create_directories(staging);
+    // Only deltaseek's own files are written (the manifest and the meshes); anything
+    // else in --out, and other files in its meshes/ folder, stay as they are.
+    FileSet files;
     int meshes = 0;
-    if (import.geometry == IfcGeometry::kMesh) {
-        fs::create_directories(staging / "meshes");
+    if (settings.geometry == IfcGeometry::kMesh) {
         for (std::size_t i = 0; i < result.meshes.size(); ++i) {
             const Element& e = result.scene.elements[i];
             if (e.geometry.type != GeometryType::kMesh) continue;
-            write_bytes(staging / e.geometry.mesh_file, ply_bytes(result.meshes[i]));
+            files.emplace_back(e.geometry.mesh_file, ply_bytes(result.meshes[i]));
             ++meshes;
         }
     }
-    write_bytes(staging / options.manifest_name, manifest_yaml(result.scene));
-    commit(staging, target);
+    files.emplace_back(options.manifest_name, manifest_yaml(result.scene));
+    write_folder_atomically(options.out, files);
     if (!options.quiet) {
+        const fs::path target(options.out);
         std::cerr << "import: wrote " << (target / options.manifest_name).string() << ": "
                   << result.scene.elements.size() << " elements";
         if (meshes)
             std::cerr << ", " << meshes << " meshes in " << (target / "meshes").string();
         std::cerr << "\n";
     }
-} catch (...) {
-    fs::remove_all(staging, ec);
-    throw;
-}
 }  // namespace
 
 void setup(CLI::App& app) {
@@ -151,8 +104,9 @@ void setup(CLI::App& app) {
         "to the manifest, each element still carrying its box. --room and --z cut the "
         "scene to one room; --overlay adds elements (fit-out units) from a YAML file "
         "holding `elements:` in the manifest's element schema. Writes DIR/nominal.yaml "
-        "(and DIR/meshes/) through a temporary folder, so a failure leaves nothing "
-        "behind. The STEP text is checked first (sections, parentheses, #references, "
+        "(and DIR/meshes/*.ply), each through a temporary file, and leaves every other "
+        "file in DIR alone; a failure changes nothing. The STEP text is checked first "
+        "(sections, parentheses, #references, "
         "unique ids and GlobalIds) and assimp reads it in a child process with a time "
         "and memory limit, so its crash is an error, not ours. Exit status 2 on bad "
         "input: not an IFC file, malformed STEP text, IFC4 or later (assimp reads "
@@ -164,7 +118,8 @@ void setup(CLI::App& app) {
     command->add_option("--ifc", options->ifc, "IFC2X3 file to read")->required();
     command
         ->add_option("--out", options->out,
-                     "Output folder (created; files of the same name in it are replaced)")
+                     "Output folder (created if missing; deltaseek's own files in it are "
+                     "replaced, every other file is left alone)")
         ->required();
     command->add_option("--geometry", options->geometry, "obb (default), aabb or mesh")
         ->check(CLI::IsMember({"obb", "aabb", "mesh"}))
@@ -172,17 +127,19 @@ void setup(CLI::App& app) {
     command
         ->add_option("--room", options->room,
                      "Clip to the room X0 Y0 X1 Y1 (metres, world frame); needs --z")
-        ->expected(4);
+        ->expected(4)
+        ->check(finite_in_range(-kCoordinateLimit, kCoordinateLimit));
     command
         ->add_option("--z", options->z, "Room height range Z0 Z1 (metres), with --room")
-        ->expected(2);
+        ->expected(2)
+        ->check(finite_in_range(-kCoordinateLimit, kCoordinateLimit));
     command->add_option("--room-id", options->room_id, "Room id written to source.room")
         ->capture_default_str();
     command
         ->add_option("--min-cut-extent", options->min_cut_extent,
                      "With --room: drop an element the room cuts to less than this "
                      "along a cut axis (metres; a sliver of the next room)")
-        ->check(CLI::NonNegativeNumber)
+        ->check(finite_in_range(0.0, 1.0))
         ->capture_default_str();
     command->add_option("--overlay", options->overlay,
                         "YAML file whose `elements:` are added after clipping");
@@ -197,5 +154,5 @@ void setup(CLI::App& app) {
 
 const bool registered = register_command(60, setup);
 
-}  // namespace deltaseek::cli
+}  // namespace
 }  // namespace deltaseek::cli

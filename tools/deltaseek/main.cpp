@@ -29,6 +29,21 @@ std::string one_line(const std::string& message) {
     return line;
 }
 
+// A command-line error as one line that says where: "--ifc: is required" for an
+// option, "deltaseek: The following argument was not expected: 1" for the rest.
+std::string command_line_error(const CLI::App* app, const CLI::Error& error) {
+    std::string text = one_line(error.what());
+    if (text.rfind("--", 0) == 0) {
+        const std::size_t space = text.find(' ');
+        if (space != std::string::npos && text[space - 1] != ':') text.insert(space, ":");
+        return text;
+    }
+    const std::string name = app == nullptr || app->get_parent() == nullptr
+                                 ? std::string("deltaseek")
+                                 : "deltaseek " + app->get_name();
+    return name + ": " + text;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -44,8 +59,9 @@ int main(int argc, char** argv) {
                          "Print the version, the git commit and the library versions");
     // One line per error, without CLI11's "Run with --help for more information.";
     // set before the commands are added, which copy it.
-    app.failure_message(
-        [](const CLI::App*, const CLI::Error& e) { return one_line(e.what()) + "\n"; });
+    app.failure_message([](const CLI::App* command, const CLI::Error& e) {
+        return command_line_error(command, e) + "\n";
+    });
     deltaseek::cli::add_registered_commands(app);
     try {
         app.parse(argc, argv);

@@ -522,6 +522,8 @@ ONE_LINE = [
     re.compile(r"^[^ \t\r\n]*[/.][^ \t\r\n]*:\d+(?::\d+)?: \S.*$"),  # PATH:LINE: what
     re.compile(r"^[^ \t\r\n]*[/.][^ \t\r\n]*: \S.*$"),  # PATH: what
     re.compile(r"^--[A-Za-z0-9][A-Za-z0-9-]*: \S.*$"),  # --option: what
+    # a command-line error that belongs to no file or option (an extra argument)
+    re.compile(r"^deltaseek(?: [a-z]+)?: \S.*$"),
 ]
 STD_EXCEPTION = re.compile(
     r"std::|basic_string|vector::|_M_|\bsto[difl]l?\b|map::at|bad_optional|bad_variant|"

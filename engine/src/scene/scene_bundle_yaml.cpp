@@ -71,7 +71,10 @@ SceneBundle load_scene_folder(const std::string& dir) {
         }
         if (study->has("start"))
             bundle.defaults.start = study->numbers_in("start", 2, yaml::kCoordinate);
-        if (study->has("budget")) bundle.defaults.budget = study->positive("budget");
+        // The command line's --budget bounds: a route longer than 1e6 m is a mistake.
+        if (study->has("budget"))
+            bundle.defaults.budget =
+                study->number_in("budget", yaml::Range{0.01, 1e6, "m"});
     }
     return bundle;
 }
