@@ -60,7 +60,7 @@ Eigen::Matrix3d yaw_rotation(double yaw) {
     return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
-// reference-model §5.1: 3 x 3 samples at (-2/3, 0, 2/3) of the half extents per face.
+// docs/model.md §5.1: 3 x 3 samples at (-2/3, 0, 2/3) of the half extents per face.
 TargetSamples box_samples(const OrientedBox& box, int excluded_geometry) {
     constexpr std::array<double, 3> kGrid = {-2.0 / 3.0, 0.0, 2.0 / 3.0};
     TargetSamples samples;
@@ -101,7 +101,7 @@ struct Workload {
     std::int64_t candidate_samples = 0;
 };
 
-// reference-model §4, simplified: the 1 m grid from the nominal centres' minimum - 1 m,
+// docs/model.md §4, simplified: the 1 m grid from the nominal centres' minimum - 1 m,
 // inside the room x in [2.9, 9.9], y in [-6.2, 6.3], minus points inside a blocking
 // element's footprint grown by 0.606 m; 4 yaws. Per base pose, one chassis-like camera
 // (0.417526 m, pitched down 0.17 rad) and five wrist-like ones at 0.6 .. 1.0 m looking

@@ -1,4 +1,4 @@
-// Drivable distance on Hall B (reference-model §6) and the greedy route (§7).
+// Drivable distance on Hall B (docs/model.md §6) and the greedy route (§7).
 //   path_bench --benchmark_filter=HallB
 //   path_bench --benchmark_repetitions=5
 //

@@ -1,4 +1,4 @@
-// The paper's check values (reference-model §3-§7), in default (paper) mode on the
+// The paper's check values (docs/model.md §3-§7), in default (paper) mode on the
 // shipped Hall B scene and robot.
 #include <gtest/gtest.h>
 

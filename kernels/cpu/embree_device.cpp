@@ -76,7 +76,7 @@ constexpr int kMaskBits = 32;
 
 // Every field of one segment ray, in one place. Debian's Embree has ray masks compiled
 // in, and a zero mask hits nothing (Open3D's bug): the mask is 0xFFFFFFFF, or in mask
-// mode every bit but the excluded geometry's. reference-model §5.4: the unit direction
+// mode every bit but the excluded geometry's. docs/model.md §5.4: the unit direction
 // runs from tnear = clearance to tfar = length - clearance.
 RTCRay make_segment_ray(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                         double clearance, std::int32_t excluded_geometry,

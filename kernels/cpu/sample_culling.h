@@ -9,7 +9,7 @@
 
 #include "deltaseek/kernels/types.h"
 
-// Incidence and frustum culling shared by both backends (reference-model §3, §5.2-3).
+// Incidence and frustum culling shared by both backends (docs/model.md §3, §5.2-3).
 // The per-sample rule is sample_passes(); the whole-target and whole-group tests before
 // it are conservative (they only reject what sample_passes would reject), so results
 // equal the per-sample rule applied to every sample.
@@ -69,16 +69,19 @@ inline bool sample_passes(const CameraFrustum& f, double px, double py, double p
     const double dx = px - f.ox;
     const double dy = py - f.oy;
     const double dz = pz - f.oz;
-    // reference-model §3: camera coordinates (forward, left, up) = R^T (s - c)
+    // docs/model.md §3: camera coordinates (forward, left, up) = R^T (s - c)
     const double forward = f.fx * dx + f.fy * dy + f.fz * dz;
     const double left = f.lx * dx + f.ly * dy + f.lz * dz;
     const double up = f.ux * dx + f.uy * dy + f.uz * dz;
-    // reference-model §5.2: dot(n, unit(c - s)) >= cos(75 deg)
+    // docs/model.md §5.2: dot(n, unit(c - s)) >= cos(75 deg)
     const double range = std::sqrt(dx * dx + dy * dy + dz * dz);
     const double cos_incidence = -(nx * dx + ny * dy + nz * dz) / range;
-    return (cos_incidence >= f.min_cos_incidence) & (forward >= f.near) &
-           (forward <= f.far) & (std::abs(left) <= forward * f.tan_half_hfov) &
-           (std::abs(up) <= forward * f.tan_half_vfov);
+    // Bitwise & of 0/1 ints on purpose: no branches in the culling loop.
+    const int inside = int{cos_incidence >= f.min_cos_incidence} &
+                       int{forward >= f.near} & int{forward <= f.far} &
+                       int{std::abs(left) <= forward * f.tan_half_hfov} &
+                       int{std::abs(up) <= forward * f.tan_half_vfov};
+    return inside != 0;
 }
 
 // False only when no point of the sphere can lie inside the frustum.

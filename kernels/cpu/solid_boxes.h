@@ -11,7 +11,7 @@
 namespace deltaseek::kernels::cpu {
 
 // A ray tracer sees a box as its 12 surface triangles, so a segment lying wholly inside
-// a box crosses none of them; reference-model §5.4 counts it blocked (the segment
+// a box crosses none of them; docs/model.md §5.4 counts it blocked (the segment
 // intersects the box, as the slab test of kernels/reference/ says). Only a segment that
 // starts inside a box can be wholly inside it, so this matters only for a camera inside
 // (or within the clearance of) a box: rare, and one bounds test per box otherwise.

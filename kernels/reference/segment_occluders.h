@@ -19,7 +19,7 @@ class SegmentOccluders {
 
     int geometry_count() const { return geometry_count_; }
 
-    // reference-model §5.4: true when the segment from -> to, trimmed by `clearance` at
+    // docs/model.md §5.4: true when the segment from -> to, trimmed by `clearance` at
     // both ends, meets (touches or enters) any geometry other than excluded_geometry.
     // A segment shorter than 2 * clearance is empty and never occluded.
     bool is_occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
@@ -43,7 +43,7 @@ class SegmentOccluders {
     int geometry_count_ = 0;
 };
 
-// reference-model §5.4: the segment from -> to without `clearance` at either end, as
+// docs/model.md §5.4: the segment from -> to without `clearance` at either end, as
 // [*a, *b]; false (a, b untouched) when that is empty, i.e. shorter than 2 * clearance.
 bool trim_segment(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                   double clearance, Eigen::Vector3d* a, Eigen::Vector3d* b) noexcept;

@@ -1,9 +1,9 @@
 // The command-line program's progress line and text helpers (header-only in tools/).
-#include "../../tools/deltaseek/progress.h"
+#include "progress.h"
 
 #include <gtest/gtest.h>
 
-#include "../../tools/deltaseek/text_output.h"
+#include "text_output.h"
 
 namespace deltaseek::cli {
 namespace {

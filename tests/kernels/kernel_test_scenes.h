@@ -25,7 +25,7 @@ inline OrientedBox make_box(const Eigen::Vector3d& center, const Eigen::Vector3d
     return box;
 }
 
-// reference-model §5.1: on each face a 3 x 3 grid at local face coordinates
+// docs/model.md §5.1: on each face a 3 x 3 grid at local face coordinates
 // (-2/3, 0, +2/3) of the half extents, with the face's outward normal. 54 samples.
 inline TargetSamples box_samples(const OrientedBox& box, int excluded_geometry) {
     constexpr std::array<double, 3> kGrid = {-2.0 / 3.0, 0.0, 2.0 / 3.0};
@@ -100,7 +100,7 @@ inline OccluderScene random_box_scene(std::mt19937& rng, int count) {
     return scene;
 }
 
-// Every box of the scene as a target, its own geometry excluded (reference-model §5.4).
+// Every box of the scene as a target, its own geometry excluded (docs/model.md §5.4).
 inline std::vector<TargetSamples> box_targets(const OccluderScene& scene) {
     std::vector<TargetSamples> targets;
     for (std::size_t i = 0; i < scene.boxes.size(); ++i) {
@@ -109,7 +109,7 @@ inline std::vector<TargetSamples> box_targets(const OccluderScene& scene) {
     return targets;
 }
 
-// world_from_camera with R = Rz(yaw) * Ry(pitch) * Rx(roll) (reference-model §1).
+// world_from_camera with R = Rz(yaw) * Ry(pitch) * Rx(roll) (docs/model.md §1).
 inline Eigen::Isometry3d camera_pose(const Eigen::Vector3d& position, double yaw,
                                      double pitch = 0.0, double roll = 0.0) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();

@@ -107,7 +107,7 @@ Eigen::MatrixXi crosscheck_rays(const OccluderScene& scene,
     return tolerated;
 }
 
-// reference-model §5: 20 boxes with random rotation, 54 samples each, random poses.
+// docs/model.md §5: 20 boxes with random rotation, 54 samples each, random poses.
 TEST(OcclusionKernelCrossCheckTest, EmbreeMatchesScalarOnRandomBoxScenes) {
     Tally tally;
     std::int64_t pairs = 0;

@@ -134,7 +134,7 @@ TEST(OcclusionKernelTest, ExcludedGeometryDoesNotBlockAmongManyGeometries) {
     }
 }
 
-// reference-model §3: near 0.3 and far 5.0 cut the optical-axis coordinate f, not the
+// docs/model.md §3: near 0.3 and far 5.0 cut the optical-axis coordinate f, not the
 // Euclidean range; the sides are |y| <= f tan(hfov/2), |z| <= f tan(vfov/2).
 TEST(OcclusionKernelTest, FrustumEdgesAreAxial) {
     const CameraModel camera;
@@ -205,7 +205,7 @@ TEST(OcclusionKernelTest, FrustumFollowsCameraRotation) {
     }
 }
 
-// reference-model §5.2: dot(n, unit(c - s)) >= cos(75 deg). The normal is tilted away
+// docs/model.md §5.2: dot(n, unit(c - s)) >= cos(75 deg). The normal is tilted away
 // from the direction to the camera by 74.9, 75.1 and 120 degrees.
 TEST(OcclusionKernelTest, IncidenceLimitIs75Degrees) {
     const Eigen::Vector3d point(3, 0.5, 0.2);

@@ -226,7 +226,7 @@ TEST(PathStatistics, HallBCandidatePositions) {
     EXPECT_EQ(stats.unreachable_pairs, 0);
     EXPECT_EQ(stats.coincident_pairs, 0);
     EXPECT_EQ(distance.cached_fields(), 59u);
-    // reference-model §6: about 1.045 / 0.037 / 1.39.
+    // docs/model.md §6: about 1.045 / 0.037 / 1.39.
     EXPECT_NEAR(stats.mean_ratio, 1.045, 0.005);
     EXPECT_NEAR(stats.sd_ratio, 0.037, 0.005);
     EXPECT_NEAR(stats.max_ratio, 1.39, 0.02);

@@ -56,7 +56,7 @@ TEST(Kinematics, WristCameraHeightsOfThePostures) {
 }
 
 // The postures look level and sideways, the camera rolled a quarter turn
-// (reference-model §3): optical axis horizontal, image y axis vertical.
+// (docs/model.md §3): optical axis horizontal, image y axis vertical.
 TEST(Kinematics, WristCameraLooksLevelAndRolled) {
     for (const Posture& posture : husky().postures) {
         const Eigen::Matrix3d r = base_from_wrist_camera(husky(), posture.q).linear();

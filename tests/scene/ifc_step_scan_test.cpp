@@ -129,6 +129,16 @@ TEST(IfcStepScan, Parentheses) {
         scan_ifc_step(mutated("string_paren", "'Door opening'", "'Door (opening'")));
 }
 
+TEST(IfcStepScan, OnlyPrintableAsciiOutsideStrings) {
+    // A flipped byte in `.LENGTHUNIT.` once dropped the unit: millimetres read as metres.
+    EXPECT_EQ(scan_error(mutated("control_byte", ".LENGTHUNIT.", ".LENGTH\x15NIT.")),
+              "13: byte 0x15 outside a string: not STEP text (printable ASCII)");
+    EXPECT_EQ(scan_error(mutated("high_byte", "FILE_SCHEMA", "FILE_SCH\x99MA")),
+              "5: byte 0x99 outside a string: not STEP text (printable ASCII)");
+    // Inside a string, bytes are the string's business (decoded to UTF-8 later).
+    EXPECT_NO_THROW(scan_ifc_step(mutated("string_byte", "'Site'", "'S\xC3\xAFte'")));
+}
+
 TEST(IfcStepScan, References) {
     EXPECT_EQ(scan_error(mutated("dangling", "#103=IFCLOCALPLACEMENT(#35,#102);",
                                  "#103=IFCLOCALPLACEMENT(#35,\n#1020);")),
@@ -138,13 +148,19 @@ TEST(IfcStepScan, References) {
     EXPECT_EQ(scan_error(mutated("bad_id", "#31=IFCLOCALPLACEMENT",
                                  "\x0f"
                                  "31=IFCLOCALPLACEMENT")),
-              "23: an entity instance '#id=NAME(...);' expected in the DATA section, got "
-              "'?31=IFCLOCALPLACEMENT($,#23)'");
+              "23: byte 0x0F outside a string: not STEP text (printable ASCII)");
+    EXPECT_EQ(
+        scan_error(mutated("no_hash", "#31=IFCLOCALPLACEMENT", "31=IFCLOCALPLACEMENT")),
+        "23: an entity instance '#id=NAME(...);' expected in the DATA section, got "
+        "'31=IFCLOCALPLACEMENT($,#23)'");
     EXPECT_EQ(scan_error(mutated("bad_name", "IFCDIRECTION((1.0",
                                  "IFCDIR\xCB"
                                  "CTION((1.0")),
-              "34: an entity instance '#id=NAME(...);' expected in the DATA section, got "
-              "'#101=IFCDIR?CTION((1.0,0.0,0.0))'");
+              "34: byte 0xCB outside a string: not STEP text (printable ASCII)");
+    EXPECT_EQ(
+        scan_error(mutated("bad_keyword", "IFCDIRECTION((1.0", "IFCDIR-CTION((1.0")),
+        "34: an entity instance '#id=NAME(...);' expected in the DATA section, got "
+        "'#101=IFCDIR-CTION((1.0,0.0,0.0))'");
     EXPECT_EQ(scan_error(mutated("hash", "(#35,#102)", "(#35,#)")),
               "36: '#' not followed by an entity number");
     EXPECT_EQ(scan_error(mutated("long_id", "(#35,#102)", "(#35,#1234567890123456789)")),

@@ -52,8 +52,9 @@ void run(const StudyCommandOptions& options) {
     study_options.visibility.backend = backend_named(options.backend);
     study_options.visibility.threads = thread_count(options.threads);
     study_options.camera = camera_preset(inputs.robot, options.camera);
-    // The study reports stages, not a count within them: the line gives the share of
-    // the stages before this one, names this one and the time so far.
+    // Stages without a count give the share of the stages before this one, name this
+    // one and the time so far; the long stages (sweeps, distance fields) count their
+    // work and estimate the time left.
     ProgressLine progress(progress_wanted(options.quiet, stderr_is_terminal()));
     if (progress.enabled()) {
         const int stages = 4 + static_cast<int>(study_options.configurations.size());
@@ -66,6 +67,12 @@ void run(const StudyCommandOptions& options) {
                     line,
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - begin)
                     .count());
+        };
+        study_options.work_progress = [&progress, label = std::string()](
+                                          const std::string& stage, std::int64_t done,
+                                          std::int64_t total) mutable {
+            if (stage != label) progress.start(label = "study: " + stage);
+            progress.update(done, total);
         };
     }
     const StudyResult study = run_study(inputs.scene, inputs.robot, study_options);

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages deltaseek builds against, only those missing.
 # Safe to run again; used by both README commands and by .ci/run.
+#   tools/scripts/bootstrap.sh          what the Release build and its tests need
+#   tools/scripts/bootstrap.sh asan     and clang-14 with its sanitizer and libFuzzer
+#                                       runtimes and OpenMP (the asan preset)
 set -euo pipefail
 
 packages=(
@@ -10,6 +13,9 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   python3 python3-jsonschema
 )
+if [[ "${1:-}" == asan ]]; then
+  packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang-14, ASan + UBSan) in build/fuzz and runs each
+# Builds the libFuzzer targets (clang-14, ASan + UBSan) in build/asan and runs each
 # for SECONDS (default 60) with a fixed seed. Prints per target the executions run
-# and any crash; exits 1 when a target crashed (its input is in build/fuzz/findings/).
+# and any crash; exits 1 when a target crashed (its input is in build/asan/findings/).
 #   tools/scripts/run_fuzz.sh [SECONDS]
 # Environment: FUZZ_JOBS (build jobs, default 2), FUZZ_TARGETS (default: all six).
 set -euo pipefail
@@ -10,25 +10,14 @@ seconds="${1:-60}"
 jobs="${FUZZ_JOBS:-2}"
 targets="${FUZZ_TARGETS:-manifest scenario scene robot overlay step_scan}"
 
-# clang-14 with its runtime (libFuzzer, sanitizers) and the LLVM OpenMP runtime.
-missing=()
-command -v clang++-14 >/dev/null || missing+=(clang-14)
-ls /usr/lib/llvm-14/lib/clang/14*/lib/linux/libclang_rt.fuzzer-x86_64.a >/dev/null 2>&1 ||
-    missing+=(libclang-rt-14-dev)
-[ -e /usr/lib/llvm-14/lib/libomp.so ] || missing+=(libomp-14-dev)
-if [ "${#missing[@]}" -gt 0 ]; then
-    sudo=""
-    [ "$(id -u)" -eq 0 ] || sudo="sudo"
-    $sudo apt-get update
-    $sudo apt-get install -y --no-install-recommends "${missing[@]}"
-fi
-
-CC=clang-14 CXX=clang++-14 cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DDELTASEEK_FUZZ=ON -DDELTASEEK_SANITIZE=ON \
-    -DDELTASEEK_BUILD_TESTS=OFF -DDELTASEEK_BUILD_BENCH=OFF >/dev/null
+# The fuzz targets live in the asan preset's build (clang-14, ASan + UBSan), which
+# run_tests.sh asan builds too; bootstrap installs clang and its runtimes.
+bash tools/scripts/bootstrap.sh asan
+cmake --preset asan >/dev/null
 build_targets=()
 for target in $targets; do build_targets+=("${target}_fuzz"); done
-cmake --build build/fuzz -j "$jobs" --target "${build_targets[@]}"
+cmake --build --preset asan -j "$jobs" --target "${build_targets[@]}"
+build=build/asan
 
 # Inputs longer than a shipped file plus some growth are not more interesting.
 max_len() {
@@ -45,13 +34,13 @@ export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 crashed=0
 printf '%-10s %12s  %s\n' target executions result
 for target in $targets; do
-    corpus="build/fuzz/tests/fuzz/corpus/$target"
-    work="build/fuzz/work/$target"
-    findings="build/fuzz/findings/$target"
+    corpus="$build/tests/fuzz/corpus/$target"
+    work="$build/work/$target"
+    findings="$build/findings/$target"
     mkdir -p "$work" "$findings"
-    log="build/fuzz/$target.log"
+    log="$build/$target.log"
     status=0
-    "build/fuzz/tests/fuzz/${target}_fuzz" "$work" "$corpus" -seed=1 \
+    "$build/tests/fuzz/${target}_fuzz" "$work" "$corpus" -seed=1 \
         -max_total_time="$seconds" -max_len="$(max_len "$target")" -timeout=20 \
         -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix="$findings/" \
         >"$log" 2>&1 || status=$?

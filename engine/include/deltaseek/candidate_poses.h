@@ -26,7 +26,7 @@ struct BasePose {
     int yaw_index = 0;
 };
 
-// Candidate base poses (reference-model §4), in the reference order: positions
+// Candidate base poses (docs/model.md §4), in the reference order: positions
 // x-major then y, then yaw 0, pi/2, pi, -pi/2 (for 4 yaws).
 struct CandidateSet {
     Eigen::Vector2d grid_origin = Eigen::Vector2d::Zero();

@@ -15,7 +15,7 @@
 
 namespace deltaseek {
 
-// What a camera must see to observe one change (reference-model §5): one target, or
+// What a camera must see to observe one change (docs/model.md §5): one target, or
 // two for `displaced` (the actual element and the vacated nominal one, V the larger).
 // Targets are element_target_samples(): a box's 54 samples, or a mesh's surface samples.
 struct ChangeEvidence {

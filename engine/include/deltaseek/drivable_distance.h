@@ -13,7 +13,7 @@
 namespace deltaseek {
 
 struct DrivableDistanceOptions {
-    double snap_radius = 1.0;  // metres; reference-model §6
+    double snap_radius = 1.0;  // metres; docs/model.md §6
     // Distance fields kept, in bytes; the oldest go first. A field is stored as step
     // counts, 2 bytes a grid cell when no path in it has more than 255 edge or 254
     // diagonal steps (Hall B), else 4 (up to 65535), else 8; one that field() has
@@ -30,7 +30,7 @@ struct GridLocation {
     bool snapped() const { return !(cell == free_cell); }
 };
 
-// Drivable distance over an occupancy grid (reference-model §6), metres.
+// Drivable distance over an occupancy grid (docs/model.md §6), metres.
 //
 // distance(a, b), for a and b located as below:
 //  - a or b cannot be located, or no 8-connected path joins their free cells:

@@ -10,7 +10,7 @@
 
 namespace deltaseek {
 
-// The highest world z a camera can see at its axial far cutoff (reference-model §3).
+// The highest world z a camera can see at its axial far cutoff (docs/model.md §3).
 struct CameraEnvelope {
     std::string name;       // "chassis" or the wrist posture
     double height = 0.0;    // camera centre above the floor

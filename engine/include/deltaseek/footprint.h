@@ -6,7 +6,7 @@
 
 namespace deltaseek {
 
-// Driving rules shared by candidate poses (reference-model §4) and the occupancy
+// Driving rules shared by candidate poses (docs/model.md §4) and the occupancy
 // grid (§6).
 inline constexpr double kBlockingMinTop = 0.2;     // slabs below are driven on
 inline constexpr double kBlockingMaxBottom = 1.0;  // services above are driven under

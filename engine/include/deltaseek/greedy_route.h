@@ -9,7 +9,7 @@
 
 namespace deltaseek {
 
-// Paper-mode defaults (reference-model §7).
+// Paper-mode defaults (docs/model.md §7).
 struct RouteOptions {
     double budget = 25.0;    // metres of driving, the drive from the start included
     double min_gain = 1e-3;  // bits; a viewpoint below this is not eligible
@@ -34,7 +34,7 @@ struct RouteResult {
     std::vector<int> unreachable_viewpoints;
 };
 
-// Open-loop greedy route over given visibility (reference-model §7); no kernel
+// Open-loop greedy route over given visibility (docs/model.md §7); no kernel
 // calls. visibility(e, v) is V in [0, 1] of nominal element e from viewpoint v;
 // viewpoint_xy[v] is v's base position, world frame, metres (viewpoints sharing a
 // base, e.g. arm postures, are a step of 0 apart).

@@ -82,7 +82,7 @@ bool is_sliver(const Eigen::Vector3d& full, const Eigen::Vector3d& clipped,
                double min_cut_extent);
 
 // Reads an overlay file: `elements:` followed by a list of elements in the
-// manifest's element schema (reference-model §2). Throws InputError with file and
+// manifest's element schema (docs/model.md §2). Throws InputError with file and
 // line.
 std::vector<Element> load_overlay(const std::string& path);
 

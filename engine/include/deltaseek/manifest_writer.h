@@ -7,7 +7,7 @@
 namespace deltaseek {
 
 // The scene as a `schema_version: 1` manifest in the reference schema
-// (reference-model §2): source{type, file, ifc_schema, units,
+// (docs/model.md §2): source{type, file, ifc_schema, units,
 // geometry_approximation, origin_offset, skipped_degenerate_products, room{id,
 // bounds, z_range, parent_elements}, notes}, world{name, frame_id, gravity},
 // elements[]{id, ifc_class, name, pose{xyz, rpy}, geometry{type, size, ...},

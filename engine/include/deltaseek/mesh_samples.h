@@ -34,7 +34,7 @@ struct MeshSamples {
 // area get none. Unlike a box, a mesh target is not convex: it stays in its own
 // occluder set (a wall's reveal can hide part of its face), so a caller tests
 // visibility of these samples against every mesh including the target's own,
-// with the usual end clearance (reference-model §5.4) keeping a sample from
+// with the usual end clearance (docs/model.md §5.4) keeping a sample from
 // hiding itself. Thread-safe. Throws std::length_error, giving the count and the
 // limit, when the total would exceed kMaxMeshSamples.
 MeshSamples sample_mesh_surface(const TriangleMesh& mesh,

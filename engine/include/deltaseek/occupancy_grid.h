@@ -9,7 +9,7 @@
 
 namespace deltaseek {
 
-// Paper-mode defaults (reference-model §6).
+// Paper-mode defaults (docs/model.md §6).
 struct OccupancyGridOptions {
     double resolution = 0.06;  // cell pitch, metres
     double margin = 1.5;       // grown around the elements' floor extents, metres
@@ -23,7 +23,7 @@ struct GridCell {
     friend bool operator==(const GridCell&, const GridCell&) = default;
 };
 
-// A 2-D occupancy grid over the floor (reference-model §6). Cell (row, col) has its
+// A 2-D occupancy grid over the floor (docs/model.md §6). Cell (row, col) has its
 // centre at origin + (col, row) * resolution, world frame, metres. A cell is
 // occupied when its centre lies inside the inflated footprint of any element that
 // blocks driving (footprint.h). Immutable once built; every member is const and

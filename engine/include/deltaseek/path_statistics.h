@@ -11,7 +11,7 @@
 namespace deltaseek {
 
 // Drivable over straight-line distance for all unordered pairs i < j of a list of
-// positions (reference-model §6).
+// positions (docs/model.md §6).
 struct PathStatistics {
     int pairs = 0;              // pairs in the ratio figures below
     int unreachable_pairs = 0;  // drivable distance std::nullopt: left out

@@ -5,7 +5,7 @@
 namespace deltaseek {
 
 // A rigid pose as the manifests write it: position in metres, roll-pitch-yaw
-// in radians applied as R = Rz(yaw) * Ry(pitch) * Rx(roll) (reference-model §1).
+// in radians applied as R = Rz(yaw) * Ry(pitch) * Rx(roll) (docs/model.md §1).
 struct Pose {
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
     Eigen::Vector3d rpy = Eigen::Vector3d::Zero();

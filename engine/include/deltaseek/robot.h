@@ -10,7 +10,7 @@
 namespace deltaseek {
 
 // Pinhole camera: horizontal field of view, image aspect (width / height), near
-// plane and axial far cutoff along the optical axis (+x), reference-model §3.
+// plane and axial far cutoff along the optical axis (+x), docs/model.md §3.
 struct CameraIntrinsics {
     double hfov = 1.25;
     double aspect = 4.0 / 3.0;

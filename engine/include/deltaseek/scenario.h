@@ -14,7 +14,7 @@ enum class ChangeType { kUnexpected, kMissing, kDisplaced, kRotated, kResized };
 
 const char* to_string(ChangeType type);
 
-// One deviation of the as-built site from the model (reference-model §2).
+// One deviation of the as-built site from the model (docs/model.md §2).
 struct Change {
     std::string id;
     ChangeType type = ChangeType::kUnexpected;

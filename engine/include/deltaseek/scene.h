@@ -14,7 +14,7 @@ namespace deltaseek {
 enum class GeometryType { kBox, kCylinder, kSphere, kMesh };
 
 // Element geometry as the manifest gives it. Paper mode uses box_size() for every
-// type (reference-model §2: cylinders become [2r, 2r, length], spheres [2r, 2r, 2r]).
+// type (docs/model.md §2: cylinders become [2r, 2r, length], spheres [2r, 2r, 2r]).
 struct Geometry {
     GeometryType type = GeometryType::kBox;
     Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: full extents, metres

@@ -26,7 +26,7 @@ struct SensorPose {
 std::vector<SensorPose> chassis_poses(const CandidateSet& candidates, const Robot& robot);
 
 // Base pose x posture, in that order, without those whose camera would sit below
-// the arm's min_camera_height (reference-model §3).
+// the arm's min_camera_height (docs/model.md §3).
 std::vector<SensorPose> wrist_poses(const CandidateSet& candidates, const Robot& robot);
 
 // world_from_camera of one camera at one base pose (posture ignored for kChassis).

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -17,7 +18,7 @@
 
 namespace deltaseek {
 
-// Which cameras a route may use (reference-model §7).
+// Which cameras a route may use (docs/model.md §7).
 enum class Configuration { kChassis, kWrist, kBoth };
 const char* to_string(Configuration configuration);
 
@@ -30,9 +31,14 @@ struct StudyOptions {
     CameraIntrinsics camera;  // both cameras
     // Progress lines ("sweep chassis: 240 poses") for long runs; null for none.
     std::function<void(const std::string&)> progress;
+    // Counted progress inside the long stages (the capability sweeps, the distance
+    // fields): the stage's name, work done and in all. Called on the calling thread;
+    // null for none. Neither changes any result.
+    std::function<void(const std::string& stage, std::int64_t done, std::int64_t total)>
+        work_progress;
 };
 
-// A route viewpoint: a base pose and an arm posture (reference-model §7 order).
+// A route viewpoint: a base pose and an arm posture (docs/model.md §7 order).
 struct Viewpoint {
     int base_pose = 0;
     int posture = 0;

@@ -16,9 +16,9 @@
 
 namespace deltaseek {
 
-// reference-model §5.1: a 3 x 3 grid per face at (-2/3, 0, +2/3) of the half extents.
+// docs/model.md §5.1: a 3 x 3 grid per face at (-2/3, 0, +2/3) of the half extents.
 inline constexpr int kSamplesPerBox = 54;
-// reference-model §5: an observation is admissible when V >= 0.05.
+// docs/model.md §5: an observation is admissible when V >= 0.05.
 inline constexpr double kAdmissibleVisibility = 0.05;
 
 // True when V >= threshold. V is a ratio of sample counts (for a box, V >= 0.05
@@ -39,7 +39,7 @@ TriangleMesh world_mesh(const Element& element, const TriangleMesh& file);
 
 // What a camera must see of `element`, world frame, the one rule for the engine and the
 // change evidence. Box, cylinder, sphere: the 54 samples of oriented_box(element),
-// excluded_geometry = own_geometry (reference-model §5.4: a box is never its own
+// excluded_geometry = own_geometry (docs/model.md §5.4: a box is never its own
 // occluder; -1 for an element that is not among the occluders). Mesh: the
 // sample_mesh_surface samples of world_mesh(element, *file), excluded_geometry = -1
 // whatever own_geometry (a mesh may hide part of itself, see mesh_samples.h). `file` is
@@ -48,7 +48,7 @@ TriangleMesh world_mesh(const Element& element, const TriangleMesh& file);
 kernels::TargetSamples element_target_samples(const Element& element, int own_geometry,
                                               const TriangleMesh* file = nullptr);
 
-// The camera model of reference-model §3 and §5 for these intrinsics.
+// The camera model of docs/model.md §3 and §5 for these intrinsics.
 kernels::CameraModel camera_model(const CameraIntrinsics& intrinsics);
 
 struct VisibilityOptions {

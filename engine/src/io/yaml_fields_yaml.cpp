@@ -1,5 +1,6 @@
 #include "io/yaml_fields_yaml.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string_view>
 #include <unordered_map>
 
 #include <yaml-cpp/eventhandler.h>
@@ -33,9 +35,10 @@ class StructureCheck : public YAML::EventHandler {
     void OnDocumentEnd() override {}
     void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, "~"); }
     void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark, {}); }
-    void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+    void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t,
                   const std::string& value) override {
         node(mark, value);
+        if (tag == "?") check_number(mark, value);  // plain (unquoted) scalars only
     }
     void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                          YAML::EmitterStyle::value) override {
@@ -55,7 +58,19 @@ class StructureCheck : public YAML::EventHandler {
         bool is_map = false;
         bool next_is_key = true;
         std::unordered_map<std::string, int> key_lines;
+        std::string last_key;  // map: the key of the value being read
+        int index = -1;        // list: the item being read
     };
+
+    // The value being read as the loaders name it: 'start'[0], 'far'.
+    std::string what() const {
+        std::string suffix;
+        for (auto it = frames_.rbegin(); it != frames_.rend(); ++it) {
+            if (it->is_map) return "'" + it->last_key + "'" + suffix;
+            suffix = "[" + std::to_string(it->index) + "]" + suffix;
+        }
+        return "a value" + suffix;
+    }
 
     void open(const YAML::Mark& mark, bool is_map) {
         if (static_cast<int>(frames_.size()) >= kMaxNesting) {
@@ -63,17 +78,23 @@ class StructureCheck : public YAML::EventHandler {
                 path_, line_of_mark(mark),
                 "nested deeper than " + std::to_string(kMaxNesting) + " levels");
         }
-        frames_.push_back({is_map, true, {}});
+        frames_.push_back({is_map, true, {}, {}, -1});
     }
 
     // A node starts; in a map every other node is a key. `key` is the scalar text
     // (absent for a list, map or alias used as a key: those are not compared).
     void node(const YAML::Mark& mark, const std::optional<std::string>& key) {
-        if (frames_.empty() || !frames_.back().is_map) return;
+        if (frames_.empty()) return;
         Frame& frame = frames_.back();
+        if (!frame.is_map) {
+            ++frame.index;
+            return;
+        }
         const bool is_key = frame.next_is_key;
         frame.next_is_key = !frame.next_is_key;
-        if (!is_key || !key) return;
+        if (!is_key) return;
+        frame.last_key = key.value_or("?");
+        if (!key) return;
         const int line = line_of_mark(mark);
         if (const auto [it, inserted] = frame.key_lines.emplace(*key, line); !inserted) {
             throw InputError(path_, line,
@@ -82,10 +103,71 @@ class StructureCheck : public YAML::EventHandler {
         }
     }
 
+    // Every number in the file, whether deltaseek reads that field or not, is finite
+    // and fits a double: a `.nan` in an ignored field is still a broken file.
+    void check_number(const YAML::Mark& mark, const std::string& value) const {
+        std::string lower;
+        for (const char c : value) lower += static_cast<char>(std::tolower(c));
+        const std::string_view bare =
+            !lower.empty() && (lower[0] == '+' || lower[0] == '-')
+                ? std::string_view(lower).substr(1)
+                : std::string_view(lower);
+        if (bare == ".inf" || bare == ".nan") {
+            throw InputError(path_, line_of_mark(mark),
+                             what() + " must be a finite number, got '" + value + "'");
+        }
+        if (value.empty() ||
+            value.find_first_not_of("0123456789+-.eE") != std::string::npos)
+            return;
+        errno = 0;
+        char* end = nullptr;
+        const double number = std::strtod(value.c_str(), &end);
+        // ERANGE also flags subnormals, which read as themselves: only infinity
+        // (overflow) and zero (underflow of a nonzero text) lose the value.
+        if (end != value.c_str() + value.size() || errno != ERANGE ||
+            (std::isfinite(number) && number != 0.0))
+            return;
+        throw InputError(
+            path_, line_of_mark(mark),
+            what() + " = " + value +
+                (std::abs(number) > 1.0 ? " overflows a double"
+                                        : " is too small for a double (reads as 0)"));
+    }
+
     std::string path_;
     int documents_ = 0;
     std::vector<Frame> frames_;
 };
+
+// The 1-based line of the first byte that is not UTF-8, or 0 when all text is.
+int first_bad_utf8_line(const std::string& text) {
+    int line = 1;
+    std::size_t i = 0;
+    while (i < text.size()) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        if (c == '\n') ++line;
+        if (c < 0x80) {
+            ++i;
+            continue;
+        }
+        // Lead bytes C2..DF, E0..EF and F0..F4 start sequences of 2, 3 and 4 bytes.
+        const std::size_t length = c >= 0xC2 && c <= 0xDF   ? 2
+                                   : c >= 0xE0 && c <= 0xEF ? 3
+                                   : c >= 0xF0 && c <= 0xF4 ? 4
+                                                            : 0;
+        if (length == 0 || i + length > text.size()) return line;
+        // RFC 3629: no overlong forms, no surrogates, nothing beyond U+10FFFF.
+        const auto second = static_cast<unsigned char>(text[i + 1]);
+        if ((c == 0xE0 && second < 0xA0) || (c == 0xED && second > 0x9F) ||
+            (c == 0xF0 && second < 0x90) || (c == 0xF4 && second > 0x8F))
+            return line;
+        for (std::size_t k = 1; k < length; ++k) {
+            if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return line;
+        }
+        i += length;
+    }
+    return 0;
+}
 
 }  // namespace
 
@@ -99,6 +181,11 @@ YAML::Node load_file(const std::string& path) {
     if (!in) throw InputError(path, "cannot open for reading");
     std::stringstream text;
     text << in.rdbuf();
+    // YAML is Unicode text; a damaged byte would otherwise travel into names and
+    // break the JSON written from them.
+    if (const int line = first_bad_utf8_line(text.str()); line > 0) {
+        throw InputError(path, line, "not UTF-8 text (a damaged or binary file?)");
+    }
     try {
         {
             std::istringstream events(text.str());

@@ -25,7 +25,7 @@ std::string cell_text(const GridCell& cell) {
     return "(" + std::to_string(cell.row) + ", " + std::to_string(cell.col) + ")";
 }
 
-// A path length as integer counts of edge and diagonal steps (reference-model §6).
+// A path length as integer counts of edge and diagonal steps (docs/model.md §6).
 // Lengths compare as edges + diagonals * sqrt(2); the shortest pair is unique because
 // sqrt(2) is irrational, so a field value is a function of the pair alone, whatever
 // order the cells were settled in, and D(p, q) == D(q, p) exactly.
@@ -168,7 +168,7 @@ void encode_field(const Steps* steps, const PaddedGrid& padded, Code none, Encod
     }
 }
 
-// Dijkstra over free cells, 8-connected (reference-model §6), on integer step counts.
+// Dijkstra over free cells, 8-connected (docs/model.md §6), on integer step counts.
 //
 // The queue is a bucket queue of width 1 (Dinitz): bucket b holds the cells with a
 // tentative key in [b, b + 1). Every step costs at least 1, so no cell of bucket b can
@@ -287,7 +287,7 @@ std::optional<double> distance_in_field(const OccupancyGrid& grid,
                                         const StoredField& field,
                                         const GridLocation& from,
                                         const GridLocation& to) {
-    // reference-model §6: two points in the same cell cost their straight line.
+    // docs/model.md §6: two points in the same cell cost their straight line.
     if (from.cell == to.cell) return (from.xy - to.xy).norm();
     if (!grid.contains(to.free_cell)) {
         throw std::invalid_argument("DrivableDistance: target cell " +
@@ -396,7 +396,7 @@ std::optional<GridLocation> DrivableDistance::locate(const Eigen::Vector2d& xy) 
     const GridCell cell = grid_.nearest_cell(xy);
     if (grid_.is_free(cell)) return GridLocation{xy, cell, cell, 0.0};
 
-    // reference-model §6: square rings of growing Chebyshev radius. A ring-k cell is
+    // docs/model.md §6: square rings of growing Chebyshev radius. A ring-k cell is
     // at least (k - 1/2) cells from the query point, so no ring past this can hold a
     // centre within the snap radius.
     const double radius = options_.snap_radius;

@@ -52,7 +52,7 @@ OccupancyGrid::OccupancyGrid(const Scene& nominal, const OccupancyGridOptions& o
             "OccupancyGrid: resolution must be positive, margin and inflation "
             "non-negative");
     }
-    // reference-model §6: extents over all elements (blocking or not).
+    // docs/model.md §6: extents over all elements (blocking or not).
     Eigen::Vector2d lo =
         Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
     Eigen::Vector2d hi = -lo;
@@ -135,7 +135,7 @@ Eigen::Vector2d OccupancyGrid::cell_centre(const GridCell& cell) const {
 }
 
 GridCell OccupancyGrid::nearest_cell(const Eigen::Vector2d& xy) const {
-    // reference-model §6: nearest centre (round), not the cell the point falls in.
+    // docs/model.md §6: nearest centre (round), not the cell the point falls in.
     // Clamped so a far-away point still gives an int (outside the grid).
     constexpr double kFar = 1e9;
     const Eigen::Vector2d t =

@@ -46,7 +46,7 @@ RouteResult plan_greedy_route(const Eigen::MatrixXd& visibility,
     const int viewpoints = static_cast<int>(visibility.cols());
     RouteResult result;
 
-    // reference-model §7: r(e, v) = clip((V - 0.05) / 0.30, 0, 1).
+    // docs/model.md §7: r(e, v) = clip((V - 0.05) / 0.30, 0, 1).
     const Eigen::MatrixXd resolution =
         ((visibility.array() - options.v_min) / options.v_span)
             .cwiseMax(0.0)

@@ -14,7 +14,7 @@
 namespace deltaseek {
 namespace {
 
-// reference-model §4: grid bounds are inclusive within this tolerance.
+// docs/model.md §4: grid bounds are inclusive within this tolerance.
 constexpr double kGridTolerance = 1e-9;
 
 // Bounds before allocation. Every grid point is tested against every blocking element,

@@ -2,6 +2,7 @@
 #include <array>
 #include <cctype>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -91,7 +92,18 @@ std::vector<Statement> split_statements(const std::string& path, const std::stri
             i = end + 1;
             continue;
         }
-        if (current.text.empty() && std::isspace(static_cast<unsigned char>(c))) continue;
+        // ISO 10303-21 text outside strings is printable ASCII and blanks; anything
+        // else is a damaged file (a flipped byte in `.LENGTHUNIT.` would otherwise
+        // drop the unit and scale the model silently).
+        const auto byte = static_cast<unsigned char>(c);
+        if ((byte < 0x20 && c != '\n' && c != '\r' && c != '\t') || byte > 0x7E) {
+            char hex[8];
+            std::snprintf(hex, sizeof hex, "0x%02X", byte);
+            throw InputError(path, line,
+                             std::string("byte ") + hex +
+                                 " outside a string: not STEP text (printable ASCII)");
+        }
+        if (current.text.empty() && std::isspace(byte)) continue;
         if (current.text.empty()) current.line = line;
         if (c == '\'') {
             in_string = true;

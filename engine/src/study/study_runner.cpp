@@ -21,7 +21,7 @@ std::optional<double> median(std::vector<double> values) {
 }
 
 // What the planner knows: V of every nominal element from every viewpoint, per camera
-// (reference-model §7), on the nominal model only.
+// (docs/model.md §7), on the nominal model only.
 struct PlannerVisibility {
     Eigen::MatrixXd chassis;  // elements x viewpoints
     Eigen::MatrixXd wrist;
@@ -70,7 +70,7 @@ bool uses(Configuration configuration, Sensor sensor) {
            (configuration == Configuration::kChassis) == (sensor == Sensor::kChassis);
 }
 
-// Replays the route's stations against the actual scene (reference-model §7):
+// Replays the route's stations against the actual scene (docs/model.md §7):
 // a change is first observed at the first station whose evidence V >= 0.05, the
 // wrist camera tried before the chassis camera.
 ConfigurationResult score_route(Configuration configuration, RouteResult route,
@@ -169,17 +169,27 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
         "capability sweep: " + std::to_string(study.candidates.base_poses.size()) +
             " chassis and " + std::to_string(wrist.size()) + " wrist poses");
     const VisibilityEngine actual(bundle.actual, options.visibility);
-    study.chassis_capability = sweep_capability(bundle, robot, study.candidates,
-                                                Sensor::kChassis, actual, options.camera);
-    study.wrist_capability = sweep_capability(bundle, robot, study.candidates,
-                                              Sensor::kWrist, actual, options.camera);
+    const auto counted = [&options](const std::string& stage) {
+        return options.work_progress
+                   ? [&options, stage](std::int64_t done, std::int64_t total) {
+                         options.work_progress(stage, done, total);
+                     }
+                   : std::function<void(std::int64_t, std::int64_t)>{};
+    };
+    study.chassis_capability =
+        sweep_capability(bundle, robot, study.candidates, Sensor::kChassis, actual,
+                         options.camera, counted("capability sweep, chassis poses"));
+    study.wrist_capability =
+        sweep_capability(bundle, robot, study.candidates, Sensor::kWrist, actual,
+                         options.camera, counted("capability sweep, wrist poses"));
 
     say(options, "occupancy grid and drivable distances");
     OccupancyGridOptions grid_options;
     grid_options.inflation = options.candidates.inflation;
     const DrivableDistance distance(OccupancyGrid(bundle.nominal, grid_options));
     study.paths = path_statistics(study.candidates.positions, distance,
-                                  {.threads = options.visibility.threads});
+                                  {.threads = options.visibility.threads,
+                                   .progress = counted("drivable-distance fields")});
     study.envelope =
         vertical_envelope(robot, options.camera, &bundle.nominal, &bundle.scenario);
 

@@ -87,7 +87,7 @@ kernels::TargetSamples element_target_samples(const Element& element, int own_ge
         samples.normals.push_back(mesh.normals.col(i));
     }
     // mesh_samples.h: not convex, so the mesh stays among its own occluders; the
-    // kernel's end clearance (reference-model §5.4) keeps a sample from hiding itself.
+    // kernel's end clearance (docs/model.md §5.4) keeps a sample from hiding itself.
     samples.excluded_geometry = -1;
     return samples;
 }

@@ -15,7 +15,7 @@ enum class Backend {
     kScalar,  // exact double-precision brute force, no BVH (kernels/reference/)
 };
 
-// Defaults are paper mode (reference-model §5).
+// Defaults are paper mode (docs/model.md §5).
 struct KernelOptions {
     Backend backend = Backend::kEmbree;
     int threads = 1;              // OpenMP team for count_visible, and Embree "threads=N"

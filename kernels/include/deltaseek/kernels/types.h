@@ -40,7 +40,7 @@ struct TargetSamples {
 };
 
 // Pinhole frustum in the camera body frame (+x optical axis, +y left, +z up) and
-// the incidence limit, reference-model §3 and §5.
+// the incidence limit, docs/model.md §3 and §5.
 struct CameraModel {
     double tan_half_hfov = 0.7214844409909045;  // tan(1.25 / 2)
     double tan_half_vfov = 0.5411133307431784;  // tan_half_hfov / (4/3)

@@ -1,7 +1,7 @@
 # Husky A300 with a centre-mounted UR5e: the DeltaSeek paper's robot.
 # Sources: ../shared/reference/deltaseek/clearpath/robot.yaml (camera on tool0 at
 # xyz [0, 0, 0.035], rpy [0, -pi/2, 0]); Universal Robots' published UR5e DH
-# values; the reference model (docs: reference-model sections 3, 4 and 8).
+# values; the reference model (docs: docs/model.md sections 3, 4 and 8).
 schema_version: 1
 name: husky_a300_ur5e
 
