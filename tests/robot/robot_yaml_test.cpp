@@ -6,6 +6,7 @@
 
 #include "deltaseek/error.h"
 #include "deltaseek/robot.h"
+#include "located_error.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -28,15 +29,7 @@ void expect_rejected(const std::string& name, const std::string& from,
     ASSERT_EQ(text.find(from, at + 1), std::string::npos) << from;
     text.replace(at, from.size(), to);
     const std::string path = test::write_temp_file("robot_" + name + ".yaml", text);
-    try {
-        load_robot(path);
-        FAIL() << name << ": accepted";
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        EXPECT_EQ(what.rfind(path + ":" + std::to_string(line) + ": ", 0), 0u)
-            << name << ": " << what;
-        EXPECT_NE(what.find(says), std::string::npos) << name << ": " << what;
-    }
+    test::expect_located_error(name, load_robot, path, line, says);
 }
 
 TEST(RobotYaml, ShippedRobotLoads) {

@@ -11,21 +11,12 @@
 #include <gtest/gtest.h>
 
 #include "deltaseek/error.h"
+#include "sanitizers.h"
 
 namespace deltaseek {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAsan = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAsan = true;
-#else
-constexpr bool kAsan = false;
-#endif
-#else
-constexpr bool kAsan = false;
-#endif
+using test::kAsan;
 
 // The message run_in_child throws for `work`, or "" when it returns.
 std::string failure(const std::function<std::string()>& work, ChildLimits limits = {}) {

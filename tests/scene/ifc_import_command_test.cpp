@@ -8,6 +8,7 @@
 
 #include "deltaseek/manifest.h"
 #include "deltaseek/mesh_io.h"
+#include "sanitizers.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -15,17 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kAsan = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kAsan = true;
-#else
-constexpr bool kAsan = false;
-#endif
-#else
-constexpr bool kAsan = false;
-#endif
+using test::kAsan;
 
 std::string fixture(const std::string& name) {
     return test::source_dir() + "/scenes/fixtures/ifc/" + name;

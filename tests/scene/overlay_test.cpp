@@ -4,6 +4,7 @@
 
 #include "deltaseek/error.h"
 #include "deltaseek/ifc_import.h"
+#include "located_error.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -12,15 +13,7 @@ namespace {
 void expect_rejected(const std::string& name, const std::string& text, int line,
                      const std::string& says) {
     const std::string path = test::write_temp_file("overlay_" + name + ".yaml", text);
-    try {
-        load_overlay(path);
-        FAIL() << name << ": accepted";
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        EXPECT_EQ(what.rfind(path + ":" + std::to_string(line) + ": ", 0), 0u)
-            << name << ": " << what;
-        EXPECT_NE(what.find(says), std::string::npos) << name << ": " << what;
-    }
+    test::expect_located_error(name, load_overlay, path, line, says);
 }
 
 TEST(Overlay, ShippedFitOutLoads) {
