@@ -47,7 +47,10 @@ TEST(YamlLoad, NumbersInFieldsNoLoaderReadsAreCheckedToo) {
     EXPECT_EQ(
         error_after("underflow", "gravity: [0, 0, -9.81]", "gravity: [1e-999, 0, 0]"),
         ":27: 'gravity'[0] = 1e-999 is too small for a double (reads as 0)");
-    // Quoted text is text, not a number.
+    EXPECT_EQ(error_after("c_inf", "gravity: [0, 0, -9.81]", "gravity: [inf, 0, 0]"),
+              ":27: 'gravity'[0] must be a finite number, got 'inf'");
+    // Quoted text is text, not a number; so is a plain mapping value spelt like one.
+    EXPECT_EQ(error_after("c_nan_text", "frame_id: world", "frame_id: Nan"), "");
     EXPECT_EQ(error_after("quoted", "gravity: [0, 0, -9.81]",
                           "note: '.nan'\n  gravity: [0, 0, -9.81]"),
               "");

@@ -139,6 +139,15 @@ TEST(IfcStepScan, OnlyPrintableAsciiOutsideStrings) {
     EXPECT_NO_THROW(scan_ifc_step(mutated("string_byte", "'Site'", "'S\xC3\xAFte'")));
 }
 
+TEST(IfcStepScan, GlobalIdsAreIfcBase64) {
+    // A flipped byte inside the GlobalId string once reached the manifest as an id
+    // that is not UTF-8.
+    EXPECT_EQ(scan_error(mutated("global_id", "'2O2Fr$t4X7Zf8NOew3FLOH'",
+                                 "'2O2Fr$t4X7Zf8NOew3FL\x86H'")),
+              "43: the GlobalId of this IFCWALLSTANDARDCASE is not 22 characters of 0-9, "
+              "A-Z, a-z, _ and $");
+}
+
 TEST(IfcStepScan, References) {
     EXPECT_EQ(scan_error(mutated("dangling", "#103=IFCLOCALPLACEMENT(#35,#102);",
                                  "#103=IFCLOCALPLACEMENT(#35,\n#1020);")),

@@ -62,8 +62,10 @@ ROOM_B = ["--room", "2.7", "-6.55", "10.1", "6.5", "--z", "-0.2", "2.55"]
 
 # Scalars in these fields are lengths or positions in metres: beyond 1e6 is an input
 # error (issue 9: "absurd coordinates (say beyond 1e6 m) are input errors").
+# Not origin_offset: it records how far an IFC model was shifted from its georeferenced
+# origin, and a UTM northing is up to 1e7 m (deltaseek bounds it at 1e8 m).
 METRE_KEYS = {
-    "xyz", "size", "bounds", "z_range", "origin_offset", "room", "start", "budget",
+    "xyz", "size", "bounds", "z_range", "room", "start", "budget",
     "footprint_half_extents", "circumscribed_radius", "near", "far", "d", "a",
     "min_camera_height", "points", "polygon", "height", "radius",
 }

@@ -112,7 +112,11 @@ class StructureCheck : public YAML::EventHandler {
             !lower.empty() && (lower[0] == '+' || lower[0] == '-')
                 ? std::string_view(lower).substr(1)
                 : std::string_view(lower);
-        if (bare == ".inf" || bare == ".nan") {
+        // YAML's own spellings anywhere; C's (inf, nan) inside a list, where every value
+        // of a deltaseek file is a number (a mapping value `name: Nan` stays text).
+        const bool in_list = !frames_.empty() && !frames_.back().is_map;
+        if (bare == ".inf" || bare == ".nan" ||
+            (in_list && (bare == "inf" || bare == "infinity" || bare == "nan"))) {
             throw InputError(path_, line_of_mark(mark),
                              what() + " must be a finite number, got '" + value + "'");
         }

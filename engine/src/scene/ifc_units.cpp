@@ -50,6 +50,13 @@ std::string excerpt(std::string_view s) {
     return s.size() > 40 ? out + "..." : out;
 }
 
+// IFC's compressed GUID: 22 characters of its base-64 alphabet.
+bool is_global_id(const std::string& id) {
+    return id.size() == 22 && std::all_of(id.begin(), id.end(), [](char c) {
+               return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '$';
+           });
+}
+
 // Splits the file into ';'-terminated statements, honouring strings and comments,
 // and checks the parentheses: balanced within each statement and at most
 // kMaxNesting deep. A comment's line breaks are kept in the statement's text, so a
@@ -608,10 +615,15 @@ IfcStepInfo scan_ifc_step(const std::string& path) {
                 }
             }
         }
-        // The GlobalId is the element id: two products with one id would make a
-        // manifest that names two elements alike.
-        const auto [it, added] =
-            info.products.emplace(a[0].substr(1, 22), std::move(product));
+        // The GlobalId is the element id: 22 characters of IFC's base-64 alphabet, and
+        // two products with one id would make a manifest that names two elements alike.
+        const std::string global_id = a[0].substr(1, 22);
+        if (!is_global_id(global_id)) {
+            throw InputError(path, e.line,
+                             "the GlobalId of this " + e.name +
+                                 " is not 22 characters of 0-9, A-Z, a-z, _ and $");
+        }
+        const auto [it, added] = info.products.emplace(global_id, std::move(product));
         if (!added) {
             throw InputError(path, e.line,
                              "GlobalId '" + it->first + "' of this " + e.name +
