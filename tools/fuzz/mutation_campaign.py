@@ -180,6 +180,15 @@ def deep_nesting(rng):
     return opener * depth + "1" + closer * depth
 
 
+
+def flip_bytes(rng, text):
+    """One to four bytes of `text` replaced by a random byte or with one bit flipped."""
+    data = bytearray(text.encode())
+    for _ in range(rng.randint(1, 4)):
+        pos = rng.randrange(len(data))
+        data[pos] = rng.randrange(256) if rng.random() < 0.5 else data[pos] ^ (1 << rng.randrange(8))
+    return bytes(data)
+
 def mutate_yaml(rng, text):
     """Returns (mutated text, mutation name, must_reject)."""
     lines = text.split("\n")
@@ -187,11 +196,7 @@ def mutate_yaml(rng, text):
              "non_finite", "huge_coordinate", "huge_number", "deep_nesting"]
     kind = rng.choice(kinds)
     if kind == "byte_flip":
-        data = bytearray(text.encode())
-        for _ in range(rng.randint(1, 4)):
-            pos = rng.randrange(len(data))
-            data[pos] = rng.randrange(256) if rng.random() < 0.5 else data[pos] ^ (1 << rng.randrange(8))
-        return bytes(data), kind, False
+        return flip_bytes(rng, text), kind, False
     if kind == "truncate":
         data = text.encode()
         return data[:rng.randrange(len(data))], kind, False
@@ -240,11 +245,7 @@ def mutate_ifc(rng, text):
                        "huge_number", "deep_nesting"])
     must = False
     if kind == "byte_flip":
-        data = bytearray(text.encode())
-        for _ in range(rng.randint(1, 4)):
-            pos = rng.randrange(len(data))
-            data[pos] = rng.randrange(256) if rng.random() < 0.5 else data[pos] ^ (1 << rng.randrange(8))
-        return bytes(data), kind, False
+        return flip_bytes(rng, text), kind, False
     if kind == "truncate":
         end = text.rfind("END-ISO-10303-21;")
         cut = rng.randrange(max(1, end))
