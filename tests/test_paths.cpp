@@ -58,4 +58,10 @@ CommandResult run_command(const std::string& command_line) {
     return result;
 }
 
+CommandResult run_cli(const std::string& args) {
+    return run_command(cli_path() + " " + args);
+}
+
+std::string read_file(const std::string& path) { return slurp(path); }
+
 }  // namespace deltaseek::test

@@ -25,4 +25,10 @@ struct CommandResult {
 };
 CommandResult run_command(const std::string& command_line);
 
+// Runs the built deltaseek binary with `args` (run_command of cli_path() + args).
+CommandResult run_cli(const std::string& args);
+
+// The whole content of a file ("" when it cannot be read).
+std::string read_file(const std::string& path);
+
 }  // namespace deltaseek::test

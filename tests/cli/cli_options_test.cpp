@@ -14,10 +14,6 @@
 namespace deltaseek {
 namespace {
 
-test::CommandResult deltaseek(const std::string& args) {
-    return test::run_command(test::cli_path() + " " + args);
-}
-
 std::string read_file(const std::string& path) {
     std::ifstream in(path);
     std::stringstream text;
@@ -40,7 +36,7 @@ struct Rejection {
 void expect_rejected(const std::vector<Rejection>& cases) {
     for (const Rejection& c : cases) {
         const std::string out = fresh_out("rejected.out");
-        const auto result = deltaseek(c.args + " --out " + out);
+        const auto result = test::run_cli(c.args + " --out " + out);
         EXPECT_EQ(result.status, 2) << c.args;
         EXPECT_EQ(result.err, c.line + "\n") << c.args;
         EXPECT_TRUE(result.out.empty()) << c.args;
@@ -94,10 +90,10 @@ TEST(CliOptions, ParserErrorsAreOneLine) {
         {"sweep --yaws 1 1", "deltaseek: The following argument was not expected: 1"},
         {"sweep --sensor tail", "--sensor: tail not in {chassis,wrist,both}"},
     });
-    const auto result = deltaseek("");
+    const auto result = test::run_cli("");
     EXPECT_EQ(result.status, 2);
     EXPECT_EQ(result.err, "deltaseek: A subcommand is required\n");
-    const auto missing = deltaseek("import --out x");
+    const auto missing = test::run_cli("import --out x");
     EXPECT_EQ(missing.status, 2);
     EXPECT_EQ(missing.err, "--ifc: is required\n");
 }
@@ -112,7 +108,7 @@ TEST(CliOptions, EmptyCandidateSetIsAnInputError) {
         {"paths --room 20 20 21 21", why},
         {"poses --json --room 20 20 21 21", why},
     });
-    const auto study = deltaseek("study --quiet --room 20 20 21 21");
+    const auto study = test::run_cli("study --quiet --room 20 20 21 21");
     EXPECT_EQ(study.status, 2);
     EXPECT_EQ(study.err, why + "\n");
 }
@@ -120,17 +116,17 @@ TEST(CliOptions, EmptyCandidateSetIsAnInputError) {
 TEST(CliOptions, OutFileTakesTextOutput) {
     for (const char* command : {"poses", "envelope", "paths"}) {
         const std::string out = fresh_out(std::string(command) + "_text.out");
-        const auto to_file = deltaseek(std::string(command) + " --out " + out);
+        const auto to_file = test::run_cli(std::string(command) + " --out " + out);
         ASSERT_EQ(to_file.status, 0) << command << to_file.err;
         EXPECT_TRUE(to_file.out.empty()) << command;
-        const auto to_stdout = deltaseek(command);
+        const auto to_stdout = test::run_cli(command);
         ASSERT_EQ(to_stdout.status, 0) << command;
         EXPECT_FALSE(to_stdout.out.empty()) << command;
         EXPECT_EQ(read_file(out), to_stdout.out) << command;
     }
     // The sweep's last line holds its run time; the table must match.
     const std::string out = fresh_out("sweep_text.out");
-    const auto to_file = deltaseek("sweep --sensor chassis --out " + out);
+    const auto to_file = test::run_cli("sweep --sensor chassis --out " + out);
     ASSERT_EQ(to_file.status, 0) << to_file.err;
     EXPECT_TRUE(to_file.out.empty());
     const std::string text = read_file(out);
@@ -145,14 +141,14 @@ TEST(CliOptions, OutFileTakesTextOutput) {
 
 TEST(CliOptions, TextOutputHasNoNegativeZero) {
     for (const char* command : {"poses", "envelope", "paths", "sweep"}) {
-        const auto result = deltaseek(command);
+        const auto result = test::run_cli(command);
         ASSERT_EQ(result.status, 0) << command << result.err;
         EXPECT_EQ(result.out.find("-0.0"), std::string::npos) << command << result.out;
     }
 }
 
 TEST(CliOptions, SweepTableStaysAlignedPastOneHundredThousandPoses) {
-    const auto result = deltaseek("sweep --sensor chassis --spacing 0.1 --yaws 36");
+    const auto result = test::run_cli("sweep --sensor chassis --spacing 0.1 --yaws 36");
     ASSERT_EQ(result.status, 0) << result.err;
     std::istringstream lines(result.out);
     std::string header;
@@ -172,7 +168,7 @@ TEST(CliOptions, SweepTableStaysAlignedPastOneHundredThousandPoses) {
 
 TEST(CliOptions, NoProgressWhenStderrIsNotATerminal) {
     for (const char* command : {"poses", "sweep --sensor chassis", "paths", "study"}) {
-        const auto result = deltaseek(command);
+        const auto result = test::run_cli(command);
         ASSERT_EQ(result.status, 0) << command << result.err;
         EXPECT_TRUE(result.err.empty()) << command << ": " << result.err;
     }

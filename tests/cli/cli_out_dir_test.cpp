@@ -14,22 +14,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-test::CommandResult deltaseek(const std::string& args) {
-    return test::run_command(test::cli_path() + " " + args);
-}
-
-std::string read(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+std::string read(const fs::path& path) { return test::read_file(path.string()); }
 
 TEST(CliOutDir, StudyKeepsTheUsersFiles) {
     const fs::path dir =
         fs::path(test::write_temp_file("study_keep/thesis.tex", "my thesis"))
             .parent_path();
-    const auto result = deltaseek("study --quiet --out " + dir.string());
+    const auto result = test::run_cli("study --quiet --out " + dir.string());
     ASSERT_EQ(result.status, 0) << result.err;
     EXPECT_EQ(read(dir / "thesis.tex"), "my thesis");
     for (const char* name :
@@ -49,7 +40,7 @@ TEST(CliOutDir, StudyIntoTheCurrentFolder) {
 }
 
 TEST(CliOutDir, JsonStartsWithItsProvenance) {
-    const auto result = deltaseek("paths --json");
+    const auto result = test::run_cli("paths --json");
     ASSERT_EQ(result.status, 0) << result.err;
     const auto doc = nlohmann::ordered_json::parse(result.out);
     ASSERT_GE(doc.size(), 4u);
@@ -76,10 +67,10 @@ TEST(CliOutDir, ProvenanceHashChangesWithTheFile) {
     const std::string nominal = test::hall_b_dir() + "/nominal.yaml";
     std::string text = read(nominal);
     const std::string copy = test::write_temp_file("provenance/nominal.yaml", text);
-    const auto first = deltaseek("poses --json --manifest " + copy);
+    const auto first = test::run_cli("poses --json --manifest " + copy);
     ASSERT_EQ(first.status, 0) << first.err;
     std::ofstream(copy, std::ios::app) << "# a comment changes the bytes\n";
-    const auto second = deltaseek("poses --json --manifest " + copy);
+    const auto second = test::run_cli("poses --json --manifest " + copy);
     ASSERT_EQ(second.status, 0) << second.err;
     const auto a = nlohmann::json::parse(first.out)["inputs"]["files"][0];
     const auto b = nlohmann::json::parse(second.out)["inputs"]["files"][0];
@@ -88,7 +79,7 @@ TEST(CliOutDir, ProvenanceHashChangesWithTheFile) {
 }
 
 TEST(CliOutDir, VersionNamesCommitAndLibraries) {
-    const auto result = deltaseek("--version");
+    const auto result = test::run_cli("--version");
     ASSERT_EQ(result.status, 0) << result.err;
     EXPECT_EQ(result.out.rfind(std::string("deltaseek ") + DELTASEEK_VERSION + "\n", 0),
               0u)

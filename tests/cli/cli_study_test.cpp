@@ -12,12 +12,8 @@
 namespace deltaseek {
 namespace {
 
-test::CommandResult deltaseek(const std::string& args) {
-    return test::run_command(test::cli_path() + " " + args);
-}
-
 TEST(CliSweep, ChassisJsonContract) {
-    const auto result = deltaseek("sweep --sensor chassis --json");
+    const auto result = test::run_cli("sweep --sensor chassis --json");
     ASSERT_EQ(result.status, 0) << result.err;
     const auto doc = nlohmann::ordered_json::parse(result.out);
     EXPECT_EQ(doc["sensor"], "chassis");
@@ -36,9 +32,10 @@ TEST(CliSweep, BothWithMatrixAndThreadsAgree) {
     const std::string matrix = test::write_temp_file("sweep_matrix.csv", "");
     std::filesystem::remove(matrix);
     const auto one =
-        deltaseek("sweep --sensor both --json --threads 1 --matrix " + matrix);
+        test::run_cli("sweep --sensor both --json --threads 1 --matrix " + matrix);
     ASSERT_EQ(one.status, 0) << one.err;
-    const auto two = deltaseek("sweep --sensor both --json --threads 2 --backend scalar");
+    const auto two =
+        test::run_cli("sweep --sensor both --json --threads 2 --backend scalar");
     ASSERT_EQ(two.status, 0) << two.err;
     auto a = nlohmann::json::parse(one.out);
     auto b = nlohmann::json::parse(two.out);
@@ -56,7 +53,7 @@ TEST(CliSweep, BothWithMatrixAndThreadsAgree) {
 }
 
 TEST(CliPaths, JsonContract) {
-    const auto result = deltaseek("paths --json");
+    const auto result = test::run_cli("paths --json");
     ASSERT_EQ(result.status, 0) << result.err;
     const auto doc = nlohmann::json::parse(result.out);
     EXPECT_EQ(doc["pairs"], 1770);
@@ -68,7 +65,7 @@ TEST(CliPaths, JsonContract) {
 }
 
 TEST(CliStudy, SummaryNamesCapabilityAndRoutingMisses) {
-    const auto result = deltaseek("study --quiet");
+    const auto result = test::run_cli("study --quiet");
     ASSERT_EQ(result.status, 0) << result.err;
     EXPECT_TRUE(result.err.empty()) << result.err;
     EXPECT_NE(result.out.find("chassis route: observes 5 of 8"), std::string::npos)
@@ -85,7 +82,7 @@ TEST(CliStudy, JsonContractAndOutFolder) {
     const std::string dir = test::write_temp_file("study_out/.keep", "");
     std::filesystem::remove_all(std::filesystem::path(dir).parent_path());
     const std::string out = std::filesystem::path(dir).parent_path().string();
-    const auto result = deltaseek("study --json --out " + out);
+    const auto result = test::run_cli("study --json --out " + out);
     ASSERT_EQ(result.status, 0) << result.err;
     // No progress off a terminal: stderr holds only the note of the files written.
     EXPECT_EQ(result.err.find("capability sweep"), std::string::npos) << result.err;
@@ -126,15 +123,15 @@ TEST(CliStudy, JsonContractAndOutFolder) {
 
 TEST(CliStudy, OptionsAndBadInput) {
     auto result =
-        deltaseek("study --quiet --json --config chassis --budget 10 --start 4 -4");
+        test::run_cli("study --quiet --json --config chassis --budget 10 --start 4 -4");
     ASSERT_EQ(result.status, 0) << result.err;
     const auto doc = nlohmann::json::parse(result.out);
     EXPECT_TRUE(doc["configurations"].contains("chassis"));
     EXPECT_FALSE(doc["configurations"].contains("wrist"));
     EXPECT_LE(doc["budget_used_m"]["chassis"].get<double>(), 10.0);
-    result = deltaseek("study --config tricycle");
+    result = test::run_cli("study --config tricycle");
     EXPECT_EQ(result.status, 2);
-    result = deltaseek("study --out /nonexistent/folder/x");
+    result = test::run_cli("study --out /nonexistent/folder/x");
     EXPECT_EQ(result.status, 2);
     EXPECT_NE(result.err.find("does not exist"), std::string::npos) << result.err;
 }

@@ -10,12 +10,8 @@
 namespace deltaseek {
 namespace {
 
-test::CommandResult deltaseek(const std::string& args) {
-    return test::run_command(test::cli_path() + " " + args);
-}
-
 TEST(Cli, PosesJsonContract) {
-    const auto result = deltaseek("poses --json");
+    const auto result = test::run_cli("poses --json");
     ASSERT_EQ(result.status, 0) << result.err;
     const auto doc = nlohmann::json::parse(result.out);
     EXPECT_EQ(doc["positions"], 60);
@@ -34,7 +30,7 @@ TEST(Cli, PosesJsonContract) {
 
 TEST(Cli, PosesOptions) {
     const auto result =
-        deltaseek("poses --json --spacing 0.5 --yaws 16 --room 2.9 -6.2 9.9 6.3");
+        test::run_cli("poses --json --spacing 0.5 --yaws 16 --room 2.9 -6.2 9.9 6.3");
     ASSERT_EQ(result.status, 0) << result.err;
     const auto doc = nlohmann::json::parse(result.out);
     EXPECT_EQ(doc["base_poses"].get<int>(), 16 * doc["positions"].get<int>());
@@ -42,14 +38,15 @@ TEST(Cli, PosesOptions) {
 
 TEST(Cli, ManifestWithoutRoomUsesTheWholeScene) {
     const std::string dir = test::hall_b_dir();
-    const auto result = deltaseek("poses --json --manifest " + dir +
-                                  "/nominal.yaml --scenario " + dir + "/changes.yaml");
+    const auto result =
+        test::run_cli("poses --json --manifest " + dir + "/nominal.yaml --scenario " +
+                      dir + "/changes.yaml");
     ASSERT_EQ(result.status, 0) << result.err;
     EXPECT_GT(nlohmann::json::parse(result.out)["positions"].get<int>(), 60);
 }
 
 TEST(Cli, EnvelopeJsonContract) {
-    const auto result = deltaseek("envelope --json");
+    const auto result = test::run_cli("envelope --json");
     ASSERT_EQ(result.status, 0) << result.err;
     const auto doc = nlohmann::json::parse(result.out);
     EXPECT_DOUBLE_EQ(doc["far"].get<double>(), 5.0);
@@ -65,7 +62,7 @@ TEST(Cli, EnvelopeJsonContract) {
 }
 
 TEST(Cli, EnvelopeFarOption) {
-    const auto result = deltaseek("envelope --json --far 3");
+    const auto result = test::run_cli("envelope --json --far 3");
     ASSERT_EQ(result.status, 0) << result.err;
     EXPECT_DOUBLE_EQ(nlohmann::json::parse(result.out)["far"].get<double>(), 3.0);
 }
@@ -73,7 +70,7 @@ TEST(Cli, EnvelopeFarOption) {
 TEST(Cli, EveryCommandHasHelp) {
     for (const char* command :
          {"", "poses ", "envelope ", "sweep ", "paths ", "study "}) {
-        const auto result = deltaseek(std::string(command) + "--help");
+        const auto result = test::run_cli(std::string(command) + "--help");
         EXPECT_EQ(result.status, 0) << command;
         EXPECT_NE(result.out.find("Usage"), std::string::npos) << command;
     }
@@ -86,7 +83,7 @@ TEST(Cli, BadInputExitsTwoWithOneLocatedLineAndWritesNothing) {
                               "[0, 0]}\n    geometry: {type: box, size: [1, 1, 1]}\n");
     const std::string out = manifest + ".json";
     const auto result =
-        deltaseek("poses --json --manifest " + manifest + " --out " + out);
+        test::run_cli("poses --json --manifest " + manifest + " --out " + out);
     EXPECT_EQ(result.status, 2);
     EXPECT_EQ(result.err, manifest + ":4: element 'a': 'xyz' needs 3 numbers, got 2\n");
     EXPECT_TRUE(result.out.empty());
@@ -99,19 +96,19 @@ TEST(Cli, BadScenarioAndBadFlags) {
         "cli_bad_scenario.yaml",
         "scenario: {id: x}\ndeviations:\n  - {id: c, type: melted, target: x}\n");
     auto result =
-        deltaseek("poses --manifest " + dir + "/nominal.yaml --scenario " + scenario);
+        test::run_cli("poses --manifest " + dir + "/nominal.yaml --scenario " + scenario);
     EXPECT_EQ(result.status, 2);
     EXPECT_NE(result.err.find(scenario + ":3: change 'c': unknown change type 'melted'"),
               std::string::npos)
         << result.err;
-    result = deltaseek("poses --spacing -1");
+    result = test::run_cli("poses --spacing -1");
     EXPECT_EQ(result.status, 2);
-    result = deltaseek("poses --room 1 2 3");
+    result = test::run_cli("poses --room 1 2 3");
     EXPECT_EQ(result.status, 2);
-    result = deltaseek("poses --scene /nonexistent");
+    result = test::run_cli("poses --scene /nonexistent");
     EXPECT_EQ(result.status, 2);
     EXPECT_EQ(result.err, "/nonexistent: scene folder not found\n");
-    result = deltaseek("frobnicate");
+    result = test::run_cli("frobnicate");
     EXPECT_EQ(result.status, 2);
 }
 

@@ -14,12 +14,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string read(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+std::string read(const fs::path& path) { return test::read_file(path.string()); }
 
 fs::path fresh_folder(const std::string& name) {
     const fs::path dir =
