@@ -207,6 +207,15 @@ TEST(IfcStepScan, DuplicateGlobalId) {
               "names one product)");
 }
 
+TEST(IfcStepScan, ConversionUnitWithAnUntypedMeasure) {
+    // IFCMEASUREWITHUNIT(0.3048,...) without IFCLENGTHMEASURE( ... ): the fuzzer found
+    // the scanner reading the value from before the string's start (UBSan overflow).
+    const std::string path = test::source_dir() +
+                             "/tests/fuzz/regressions/step_scan/"
+                             "conversion-unit-untyped-measure.ifc";
+    EXPECT_EQ(scan_error(path), "9: length unit 'FOOT' has no positive conversion factor");
+}
+
 TEST(IfcStepScan, ReferenceBuilding) {
     const std::string path = test::shared_reference_dir() + "/ERS_B_STRUCT.ifc";
     if (!std::filesystem::exists(path))
