@@ -213,7 +213,8 @@ TEST(IfcStepScan, ConversionUnitWithAnUntypedMeasure) {
     const std::string path = test::source_dir() +
                              "/tests/fuzz/regressions/step_scan/"
                              "conversion-unit-untyped-measure.ifc";
-    EXPECT_EQ(scan_error(path), "9: length unit 'FOOT' has no positive conversion factor");
+    EXPECT_EQ(scan_error(path),
+              "9: length unit 'FOOT' has no positive conversion factor");
 }
 
 TEST(IfcStepScan, ReferenceBuilding) {

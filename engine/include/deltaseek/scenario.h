@@ -33,7 +33,9 @@ struct Scenario {
     std::string id;
     int seed = 0;
     std::string description;
-    std::vector<Change> changes;  // scenario order
+    std::optional<double> density;          // sampled scenarios (generate scenario)
+    std::optional<double> unexpected_rate;  // sampled scenarios
+    std::vector<Change> changes;            // scenario order
 };
 
 // Reads a change scenario and checks it against the nominal scene: unknown change

@@ -51,8 +51,11 @@ struct SceneRoom {
 };
 
 struct SceneSource {
-    std::string type;  // "ifc", "manual", ...
+    std::string type;  // "ifc", "manual", "synthetic", ...
     std::string file;
+    std::string generator;          // synthetic scenes: the program that made them
+    std::optional<long long> seed;  // synthetic scenes: the generator's seed
+    std::string layout;             // synthetic scenes: what the generator laid out
     std::string ifc_schema;
     std::string units = "metre";
     std::string geometry_approximation;
@@ -68,6 +71,7 @@ struct Scene {
     SceneSource source;
     std::string world_name;
     std::string frame_id = "world";
+    Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // world.gravity, m/s^2 (SDF worlds)
     std::vector<Element> elements;
 
     // nullptr when no element has this id.

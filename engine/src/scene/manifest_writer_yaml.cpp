@@ -102,15 +102,28 @@ std::string manifest_yaml(const Scene& scene) {
     const SceneSource& s = scene.source;
     out << YAML::Key << "source" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "type" << YAML::Value << s.type;
-    out << YAML::Key << "file" << YAML::Value << s.file;
-    out << YAML::Key << "ifc_schema" << YAML::Value << s.ifc_schema;
+    // An IFC import writes every field of the reference's IFC manifests; a synthetic
+    // scene (generate storey) writes those of the reference's storey generator.
+    const bool from_ifc = s.type == "ifc" || !s.file.empty() || !s.ifc_schema.empty();
+    if (from_ifc) {
+        out << YAML::Key << "file" << YAML::Value << s.file;
+        out << YAML::Key << "ifc_schema" << YAML::Value << s.ifc_schema;
+    }
+    if (!s.generator.empty())
+        out << YAML::Key << "generator" << YAML::Value << s.generator;
+    if (s.seed) out << YAML::Key << "seed" << YAML::Value << *s.seed;
     out << YAML::Key << "units" << YAML::Value << s.units;
     out << YAML::Key << "geometry_approximation" << YAML::Value
         << s.geometry_approximation;
-    out << YAML::Key << "origin_offset" << YAML::Value;
-    emit_numbers(out, s.origin_offset);
-    out << YAML::Key << "skipped_degenerate_products" << YAML::Value
-        << s.skipped_degenerate_products;
+    if (!s.layout.empty()) out << YAML::Key << "layout" << YAML::Value << s.layout;
+    if (from_ifc || !s.origin_offset.isZero()) {
+        out << YAML::Key << "origin_offset" << YAML::Value;
+        emit_numbers(out, s.origin_offset);
+    }
+    if (from_ifc || s.skipped_degenerate_products != 0) {
+        out << YAML::Key << "skipped_degenerate_products" << YAML::Value
+            << s.skipped_degenerate_products;
+    }
     if (s.room) {
         out << YAML::Key << "room" << YAML::Value << YAML::BeginMap;
         out << YAML::Key << "id" << YAML::Value << s.room->id;
@@ -127,7 +140,7 @@ std::string manifest_yaml(const Scene& scene) {
     out << YAML::Key << "name" << YAML::Value << scene.world_name;
     out << YAML::Key << "frame_id" << YAML::Value << scene.frame_id;
     out << YAML::Key << "gravity" << YAML::Value;
-    emit_numbers(out, Eigen::Vector3d(0.0, 0.0, -9.81));
+    emit_numbers(out, scene.gravity);
     out << YAML::EndMap;
     out << YAML::Key << "elements" << YAML::Value << YAML::BeginSeq;
     for (const Element& e : scene.elements) emit_element(out, e);

@@ -11,11 +11,16 @@ namespace {
 // The georeference offset an import subtracted: projected coordinates on Earth stay
 // within 1e8 m (its circumference is 4e7 m).
 constexpr yaml::Range kGeoreference{-1e8, 1e8, "m"};
+// Gravity: the Moon's 1.6 and Jupiter's 25 m/s^2 are inside; 1e3 is a mistake.
+constexpr yaml::Range kAcceleration{-1e3, 1e3, "m/s^2"};
 
 SceneSource parse_source(const yaml::Fields& fields) {
     SceneSource source;
     source.type = fields.string_or("type", "");
     source.file = fields.string_or("file", "");
+    source.generator = fields.string_or("generator", "");
+    if (fields.has("seed")) source.seed = fields.integer("seed");
+    source.layout = fields.string_or("layout", "");
     source.ifc_schema = fields.string_or("ifc_schema", "");
     source.units = fields.string_or("units", "metre");
     source.geometry_approximation = fields.string_or("geometry_approximation", "");
@@ -57,6 +62,7 @@ Scene load_manifest(const std::string& path) {
     if (const auto world = root.optional_map("world")) {
         scene.world_name = world->string_or("name", "");
         scene.frame_id = world->string_or("frame_id", "world");
+        scene.gravity = world->vector3_in_or("gravity", kAcceleration, scene.gravity);
     }
     std::unordered_map<std::string, int> first_line;
     for (const yaml::Fields& item : root.list_of_maps("elements")) {

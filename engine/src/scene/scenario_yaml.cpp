@@ -93,6 +93,12 @@ Scenario load_scenario(const std::string& path, const Scene& nominal) {
     scenario.id = header.string("id");
     scenario.seed = header.integer_or("seed", 0);
     scenario.description = header.string_or("description", "");
+    if (header.has("density"))
+        scenario.density = header.number_in("density", yaml::Range{0.0, 1.0, ""});
+    if (header.has("unexpected_rate")) {
+        scenario.unexpected_rate =
+            header.number_in("unexpected_rate", yaml::Range{0.0, 1e3, ""});
+    }
     std::unordered_map<std::string, std::string> change_on_element;
     std::unordered_map<std::string, int> change_ids;
     for (const yaml::Fields& item : root.list_of_maps("deviations")) {
