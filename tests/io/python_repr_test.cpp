@@ -38,5 +38,16 @@ TEST(PythonRepr, ReadsBackExactly) {
     }
 }
 
+// Each expected value is CPython's round(x, n).
+TEST(PythonRound, MatchesCPython) {
+    EXPECT_EQ(python_round(2.675, 2), 2.67);  // 2.675 is 2.67499999... in binary
+    EXPECT_EQ(python_round(0.5, 0), 0.0);     // an exact tie goes to even
+    EXPECT_EQ(python_round(1.5, 0), 2.0);
+    EXPECT_EQ(python_round(0.1234565, 6), 0.123456);  // below the tie in binary
+    EXPECT_EQ(python_round(-0.0000004, 6), -0.0);
+    EXPECT_EQ(python_round(0.6056616, 3), 0.606);
+    EXPECT_EQ(python_round(123.4567891234, 9), 123.456789123);
+}
+
 }  // namespace
 }  // namespace deltaseek

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <system_error>
 
@@ -42,6 +43,13 @@ std::string python_repr(double value) {
         out += digits.substr(0, whole) + "." + digits.substr(whole);
     }
     return out;
+}
+
+double python_round(double value, int digits) {
+    if (!std::isfinite(value)) return value;
+    char text[400];  // 1e308 with up to 60 places fits
+    std::snprintf(text, sizeof text, "%.*f", digits, value);
+    return std::strtod(text, nullptr);
 }
 
 }  // namespace deltaseek

@@ -11,4 +11,9 @@ namespace deltaseek {
 // so files we write in its schemas read back to the same values, number for number.
 std::string python_repr(double value);
 
+// CPython's round(value, digits) for a float: the decimal with `digits` places nearest
+// to the exact binary value (ties, which only exact binary halves can be, to even),
+// read back as a double. glibc's "%.*f" rounds the exact value the same way.
+double python_round(double value, int digits);
+
 }  // namespace deltaseek
