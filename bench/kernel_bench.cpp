@@ -103,9 +103,10 @@ struct Workload {
 
 // docs/model.md §4, simplified: the 1 m grid from the nominal centres' minimum - 1 m,
 // inside the room x in [2.9, 9.9], y in [-6.2, 6.3], minus points inside a blocking
-// element's footprint grown by 0.606 m; 4 yaws. Per base pose, one chassis-like camera
-// (0.417526 m, pitched down 0.17 rad) and five wrist-like ones at 0.6 .. 1.0 m looking
-// sideways (three straight, two panned by +-1.2 rad), rolled a quarter turn.
+// element's footprint grown by the robot's radius; 4 yaws. Per base pose, one
+// chassis-like camera (0.417526 m, pitched down 0.17 rad) and five wrist-like ones at 0.6
+// .. 1.0 m looking sideways (three straight, two panned by +-1.2 rad), rolled a quarter
+// turn.
 Workload make_hall_b() {
     Workload w;
     for (std::size_t i = 0; i < kHallB.size(); ++i) {
@@ -122,7 +123,7 @@ Workload make_hall_b() {
         min_x = std::min(min_x, kHallB[i].x);
         min_y = std::min(min_y, kHallB[i].y);
     }
-    constexpr double kInflation = 0.606;
+    const double kInflation = std::hypot(0.495, 0.349);  // the robot's radius
     std::vector<Eigen::Vector2d> positions;
     for (double x = min_x - 1.0; x <= 9.9; x += 1.0) {
         for (double y = min_y - 1.0; y <= 6.3; y += 1.0) {

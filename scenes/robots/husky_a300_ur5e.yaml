@@ -6,10 +6,10 @@ schema_version: 1
 name: husky_a300_ur5e
 
 platform:
-  # Nav2 footprint half extents of the A300; the circumscribed radius inflates
-  # every obstacle (hypot(0.495, 0.349) = 0.6057, used as 0.606 like the reference).
+  # Nav2 footprint half extents of the A300. Obstacles are inflated by the radius
+  # computed from them, hypot(0.495, 0.349) = 0.6056616 m (the paper prints 0.606);
   footprint_half_extents: [0.495, 0.349]
-  circumscribed_radius: 0.606
+  # `circumscribed_radius: R` here would inflate by a larger R instead.
 
 camera:
   # Paper mode: both cameras share these intrinsics.

@@ -101,7 +101,8 @@ TEST(CliOptions, ParserErrorsAreOneLine) {
 TEST(CliOptions, EmptyCandidateSetIsAnInputError) {
     const std::string why =
         "--room: no free candidate position in the room rectangle 20 20 21 21: no point "
-        "of the 1 m grid there is 0.606 m (the robot's radius) clear of every obstacle";
+        "of the 1 m grid there is 0.605662 m (the robot's radius) clear of every "
+        "obstacle";
     expect_rejected({
         {"poses --room 20 20 21 21", why},
         {"sweep --room 20 20 21 21", why},

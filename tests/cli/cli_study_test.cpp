@@ -61,7 +61,7 @@ TEST(CliPaths, JsonContract) {
     EXPECT_NEAR(doc["ratio_sd"].get<double>(), 0.037, 2e-3);
     EXPECT_NEAR(doc["ratio_max"].get<double>(), 1.39, 1e-2);
     EXPECT_DOUBLE_EQ(doc["resolution"].get<double>(), 0.06);
-    EXPECT_DOUBLE_EQ(doc["inflation"].get<double>(), 0.606);
+    EXPECT_DOUBLE_EQ(doc["inflation"].get<double>(), 0.6057);
 }
 
 TEST(CliStudy, SummaryNamesCapabilityAndRoutingMisses) {

@@ -242,7 +242,7 @@ TEST(PathStatistics, HallBCandidatePositions) {
     EXPECT_NEAR(candidates.positions[stats.max_pair_second].x(), 5.796055, 1e-6);
     EXPECT_NEAR(candidates.positions[stats.max_pair_second].y(), 5.681207, 1e-6);
     EXPECT_DOUBLE_EQ(stats.resolution, 0.06);
-    EXPECT_DOUBLE_EQ(stats.inflation, 0.606);
+    EXPECT_DOUBLE_EQ(stats.inflation, std::hypot(0.495, 0.349));
 }
 
 }  // namespace

@@ -1,12 +1,15 @@
 #include "deltaseek/candidate_poses.h"
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "deltaseek/error.h"
 #include "deltaseek/footprint.h"
+#include "deltaseek/manifest.h"
 #include "deltaseek/scene_bundle.h"
 #include "deltaseek/sensor_poses.h"
 #include "test_paths.h"
@@ -24,6 +27,29 @@ CandidateOptions hall_b_options() {
     options.room = hall_b().defaults.room;
     options.start_hint = *hall_b().defaults.start;
     return options;
+}
+
+// The whole ERS storey (no room rectangle) with the computed radius hypot(0.495,
+// 0.349): 474 positions. The paper's rounded 0.606 m drops (10.730, 3.456), which lies
+// 0.28 mm outside a wall's exact inflated footprint (docs/model.md section 4).
+TEST(CandidatePoses, ErsStoreyWithTheComputedRadius) {
+    const std::string path =
+        test::shared_reference_dir() + "/generated/ers/ers_nominal.yaml";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found";
+    const Scene ers = load_manifest(path);
+    const auto count = [&](double inflation) {
+        CandidateOptions options;
+        options.inflation = inflation;
+        return generate_candidates(ers, options).positions.size();
+    };
+    EXPECT_EQ(count(kDefaultInflation), 474u);
+    EXPECT_EQ(count(0.606), 473u);
+    const CandidateSet set = generate_candidates(ers, CandidateOptions{});
+    const bool kept =
+        std::any_of(set.positions.begin(), set.positions.end(), [](const auto& p) {
+            return std::abs(p.x() - 10.730) < 5e-4 && std::abs(p.y() - 3.456) < 5e-4;
+        });
+    EXPECT_TRUE(kept);
 }
 
 // Hall B at 1 mm spacing would test 1.7e8 grid points; 16 headings on 1e5 positions
@@ -89,7 +115,7 @@ TEST(CandidatePoses, NoPositionInsideAnInflatedFootprint) {
     for (const auto& p : set.positions) {
         for (const Element& e : hall_b().nominal.elements) {
             if (blocks_driving(e)) {
-                EXPECT_FALSE(is_in_inflated_footprint(e, p, 0.606)) << e.id;
+                EXPECT_FALSE(is_in_inflated_footprint(e, p, kDefaultInflation)) << e.id;
             }
         }
         EXPECT_GE(p.x(), 2.9);
@@ -122,8 +148,8 @@ TEST(CandidatePoses, YawsAreEquallySpacedAndWrapped) {
 }
 
 // Hand-worked: one 1 x 1 m column at the origin; grid from -1 to 1 m; only points
-// farther than 0.5 + 0.606 from it on some axis survive: the 8 ring points minus
-// none (|1| > 1.106 is false), so every ring point is blocked except none.
+// farther than 0.5 + 0.6057 from it on some axis survive: the 8 ring points minus
+// none (|1| > 1.1057 is false), so every ring point is blocked except none.
 TEST(CandidatePoses, HandWorkedSingleColumn) {
     Scene scene;
     Element column;

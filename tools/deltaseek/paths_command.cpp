@@ -48,7 +48,7 @@ void run(const PathsOptions& options) {
     const auto c = [](double value) { return clean_zero(value, 3); };
     std::string text;
     appendf(text,
-            "occupancy grid %d x %d cells of %.2f m, origin (%.3f, %.3f), %.3f m "
+            "occupancy grid %d x %d cells of %.2f m, origin (%.3f, %.3f), %.4f m "
             "inflation\n",
             occupancy.rows(), occupancy.cols(), occupancy.resolution(),
             c(occupancy.origin().x()), c(occupancy.origin().y()), occupancy.inflation());

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "deltaseek/footprint.h"
 #include "deltaseek/scene.h"
 
 namespace deltaseek {
@@ -14,7 +15,7 @@ struct CandidateOptions {
     double spacing = 1.0;      // grid step, metres
     int yaws = 4;              // equally spaced headings; 4 gives 0, pi/2, pi, -pi/2
     double grid_margin = 1.0;  // grid spans element centres +- this
-    double inflation = 0.606;  // robot circumscribed radius, metres
+    double inflation = kDefaultInflation;       // robot circumscribed radius, metres
     std::optional<std::array<double, 4>> room;  // x0 y0 x1 y1, inclusive
     Eigen::Vector2d start_hint{0.0, 0.0};       // start = nearest position
 };

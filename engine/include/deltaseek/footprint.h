@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+
 #include <Eigen/Core>
 
 #include "deltaseek/scene.h"
@@ -10,6 +12,15 @@ namespace deltaseek {
 // grid (§6).
 inline constexpr double kBlockingMinTop = 0.2;     // slabs below are driven on
 inline constexpr double kBlockingMaxBottom = 1.0;  // services above are driven under
+
+// The shipped robot's (Husky A300) footprint half extents, metres, and the radius
+// that inflates every obstacle: the footprint's corner, hypot(0.495, 0.349) =
+// 0.6056616 m, computed, never the paper's rounded 0.606 (docs/model.md §4). Only the
+// option structs' defaults: a run takes both from its robot file.
+inline constexpr double kDefaultFootprintHalfX = 0.495;
+inline constexpr double kDefaultFootprintHalfY = 0.349;
+inline const double kDefaultInflation =
+    std::hypot(kDefaultFootprintHalfX, kDefaultFootprintHalfY);
 
 struct VerticalExtent {
     double bottom = 0.0;

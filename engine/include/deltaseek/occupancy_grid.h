@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 
+#include "deltaseek/footprint.h"
 #include "deltaseek/scene.h"
 
 namespace deltaseek {
@@ -13,7 +14,7 @@ namespace deltaseek {
 struct OccupancyGridOptions {
     double resolution = 0.06;  // cell pitch, metres
     double margin = 1.5;       // grown around the elements' floor extents, metres
-    double inflation = 0.606;  // robot circumscribed radius, hypot(0.495, 0.349) rounded
+    double inflation = kDefaultInflation;  // robot circumscribed radius, metres
 };
 
 // A cell by row (world y) and column (world x). May lie outside a grid.

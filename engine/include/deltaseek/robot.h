@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>
 
+#include "deltaseek/footprint.h"
+
 namespace deltaseek {
 
 // Pinhole camera: horizontal field of view, image aspect (width / height), near
@@ -52,8 +54,11 @@ struct ArmDescription {
 struct Robot {
     std::string name;
     std::string path;
-    Eigen::Vector2d footprint_half_extents{0.495, 0.349};
-    double circumscribed_radius = 0.606;
+    Eigen::Vector2d footprint_half_extents{kDefaultFootprintHalfX,
+                                           kDefaultFootprintHalfY};
+    // The inflation of every obstacle: hypot of the half extents, unless the robot
+    // file gives a larger `circumscribed_radius` (a safety margin).
+    double circumscribed_radius = kDefaultInflation;
     CameraIntrinsics camera;                                 // both cameras, paper mode
     std::map<std::string, CameraIntrinsics> camera_presets;  // named alternatives
     Eigen::Isometry3d base_from_chassis_camera = Eigen::Isometry3d::Identity();

@@ -115,15 +115,17 @@ Robot load_robot(const std::string& path) {
     }
     robot.footprint_half_extents =
         platform.numbers_in("footprint_half_extents", 2, yaml::kLength);
+    const double corner =
+        std::hypot(robot.footprint_half_extents.x(), robot.footprint_half_extents.y());
     robot.circumscribed_radius =
         platform.has("circumscribed_radius")
             ? platform.number_in("circumscribed_radius", yaml::kLength)
-            : robot.footprint_half_extents.norm();
-    if (robot.circumscribed_radius < robot.footprint_half_extents.norm() - 1e-3) {
+            : corner;
+    if (robot.circumscribed_radius < corner - 1e-3) {
         platform.fail_at(platform.required("circumscribed_radius"),
                          "circumscribed_radius is smaller than the footprint's corner "
                          "distance " +
-                             std::to_string(robot.footprint_half_extents.norm()));
+                             std::to_string(corner));
     }
     const yaml::Fields camera = root.map("camera");
     robot.camera = parse_intrinsics(camera);
