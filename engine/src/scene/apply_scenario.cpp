@@ -67,8 +67,16 @@ Scene apply_scenario(const Scene& nominal, const Scenario& scenario) {
             case ChangeType::kResized: {
                 element->geometry.size =
                     element->geometry.size.cwiseProduct(change.scale_factors);
-                element->geometry.radius *= change.scale_factors.x();
-                element->geometry.length *= change.scale_factors.z();
+                // reference-pipeline §1: a cylinder's radius by the mean of fx and fy,
+                // its length by fz; a sphere's radius by the mean of the three, summed
+                // left to right as Python's sum() does.
+                const Eigen::Vector3d& f = change.scale_factors;
+                if (element->geometry.type == GeometryType::kCylinder) {
+                    element->geometry.radius *= (f.x() + f.y()) / 2.0;
+                    element->geometry.length *= f.z();
+                } else if (element->geometry.type == GeometryType::kSphere) {
+                    element->geometry.radius *= (f.x() + f.y() + f.z()) / 3.0;
+                }
                 // Along the element's own axes, about its centre.
                 const Eigen::Matrix3d r = rotation_from_rpy(element->pose.rpy);
                 const Eigen::Matrix3d scale =

@@ -1,0 +1,117 @@
+#include "deltaseek/ground_truth.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <yaml-cpp/yaml.h>
+
+#include "io/python_repr.h"
+#include "scene/scene_emit_yaml.h"
+
+namespace deltaseek {
+namespace {
+
+// reference-pipeline §1: the reference's default class for an element with none.
+constexpr const char* kDefaultIfcClass = "IfcBuildingElementProxy";
+
+// reference-pipeline §1: sqrt of the sum of squares, left to right, then round(x, 9).
+double rounded_norm(const Eigen::Vector3d& v) {
+    const double sum = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    return python_round(std::sqrt(sum), 9);
+}
+
+double magnitude(const Change& change) {
+    switch (change.type) {
+        case ChangeType::kDisplaced:
+            return rounded_norm(change.translation);
+        case ChangeType::kRotated:
+            return rounded_norm(change.rotation);
+        case ChangeType::kResized: {
+            double largest = 0.0;
+            for (int i = 0; i < 3; ++i)
+                largest = std::max(largest, std::abs(change.scale_factors[i] - 1.0));
+            return python_round(largest, 9);
+        }
+        case ChangeType::kMissing:
+        case ChangeType::kUnexpected:
+            break;
+    }
+    return 1.0;
+}
+
+void emit_pose_or_null(YAML::Emitter& out, const Element* element) {
+    if (element == nullptr) {
+        out << YAML::Null;
+        return;
+    }
+    yaml_emit::emit_pose(out, element->pose, python_repr);
+}
+
+void emit_geometry_or_null(YAML::Emitter& out, const Element* element) {
+    if (element == nullptr) {
+        out << YAML::Null;
+        return;
+    }
+    yaml_emit::emit_geometry(out, element->geometry, python_repr);
+}
+
+void emit_discrepancy(YAML::Emitter& out, const Change& change, const Scene& nominal,
+                      const Scene& actual) {
+    const Element* reference =
+        change.type == ChangeType::kUnexpected ? nullptr : nominal.find(change.target);
+    const Element* now =
+        change.type == ChangeType::kMissing ? nullptr : actual.find(change.target);
+    const Element* either = reference != nullptr ? reference : now;
+    std::string element_class = either != nullptr ? either->ifc_class : "";
+    if (element_class.empty()) element_class = kDefaultIfcClass;
+    out << YAML::BeginMap;
+    out << YAML::Key << "id" << YAML::Value << change.id;
+    out << YAML::Key << "type" << YAML::Value << to_string(change.type);
+    out << YAML::Key << "element_id" << YAML::Value << change.target;
+    out << YAML::Key << "element_class" << YAML::Value << element_class;
+    out << YAML::Key << "severity" << YAML::Value << python_repr(change.severity);
+    // The reference writes `class` only when the scenario gives one (its ERS ground
+    // truth has none, its Hall B ablation one has them, after severity).
+    if (!change.observability_class.empty())
+        out << YAML::Key << "class" << YAML::Value << change.observability_class;
+    out << YAML::Key << "magnitude" << YAML::Value << python_repr(magnitude(change));
+    out << YAML::Key << "reference_pose" << YAML::Value;
+    emit_pose_or_null(out, reference);
+    out << YAML::Key << "actual_pose" << YAML::Value;
+    emit_pose_or_null(out, now);
+    out << YAML::Key << "reference_geometry" << YAML::Value;
+    emit_geometry_or_null(out, reference);
+    out << YAML::Key << "actual_geometry" << YAML::Value;
+    emit_geometry_or_null(out, now);
+    out << YAML::EndMap;
+}
+
+}  // namespace
+
+std::string ground_truth_yaml(const Scene& nominal, const Scenario& scenario,
+                              const Scene& actual) {
+    YAML::Emitter out;
+    out.SetBoolFormat(YAML::TrueFalseBool);
+    out.SetNullFormat(YAML::LowerNull);
+    out.SetIndent(2);
+    out << YAML::BeginMap;
+    out << YAML::Key << "schema_version" << YAML::Value << 1;
+    out << YAML::Key << "scenario_id" << YAML::Value << scenario.id;
+    out << YAML::Key << "seed" << YAML::Value << scenario.seed;
+    out << YAML::Key << "frame_id" << YAML::Value << nominal.frame_id;
+    out << YAML::Key << "source" << YAML::Value;
+    yaml_emit::emit_source(out, nominal.source, python_repr);
+    out << YAML::Key << "summary" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "nominal_element_count" << YAML::Value << nominal.elements.size();
+    out << YAML::Key << "actual_element_count" << YAML::Value << actual.elements.size();
+    out << YAML::Key << "deviation_count" << YAML::Value << scenario.changes.size();
+    out << YAML::EndMap;
+    out << YAML::Key << "discrepancies" << YAML::Value << YAML::BeginSeq;
+    for (const Change& change : scenario.changes)
+        emit_discrepancy(out, change, nominal, actual);
+    out << YAML::EndSeq;
+    out << YAML::EndMap;
+    return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace deltaseek
