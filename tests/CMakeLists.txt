@@ -6,7 +6,7 @@ add_executable(deltaseek_tests ${deltaseek_test_sources} ${CMAKE_CURRENT_SOURCE_
 target_include_directories(deltaseek_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/engine/src ${PROJECT_SOURCE_DIR}/kernels
   ${PROJECT_SOURCE_DIR}/tools/deltaseek)  # the CLI's header-only helpers (progress, text)
-target_link_libraries(deltaseek_tests PRIVATE deltaseek GTest::gtest_main OpenMP::OpenMP_CXX
+target_link_libraries(deltaseek_tests PRIVATE deltaseek GTest::gtest_main OpenMP::OpenMP_CXX yaml-cpp
   nlohmann_json::nlohmann_json)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS "DELTASEEK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";DELTASEEK_CLI_PATH=\"$<TARGET_FILE:deltaseek_cli>\"")

@@ -67,6 +67,32 @@ deviations:
     EXPECT_EQ(nominal().find("wall")->pose.xyz, Eigen::Vector3d(0, 0, 1));
 }
 
+// reference-pipeline §1: a cylinder's radius scales by (fx + fy) / 2 and its length
+// by fz, a sphere's radius by (fx + fy + fz) / 3; a box by each factor on its axis.
+TEST(Scenario, ResizeFollowsTheReferenceRuleForRoundShapes) {
+    const std::string manifest =
+        test::write_temp_file("round/nominal.yaml", R"(schema_version: 1
+elements:
+  - {id: pipe, pose: {xyz: [0, 0, 1]}, geometry: {type: cylinder, radius: 0.5, length: 2}}
+  - {id: ball, pose: {xyz: [2, 0, 1]}, geometry: {type: sphere, radius: 0.3}}
+  - {id: crate, pose: {xyz: [4, 0, 1]}, geometry: {type: box, size: [1, 2, 3]}}
+)");
+    const Scene round = load_manifest(manifest);
+    const std::string path =
+        test::write_temp_file("round/resize.yaml", R"(scenario: {id: r}
+deviations:
+  - {id: r1, type: resized, target: pipe, scale_factors: [1.2, 0.8, 1.5]}
+  - {id: r2, type: resized, target: ball, scale_factors: [1.5, 0.9, 0.6]}
+  - {id: r3, type: resized, target: crate, scale_factors: [2, 0.5, 1]}
+)");
+    const Scene actual = apply_scenario(round, load_scenario(path, round));
+    EXPECT_EQ(actual.find("pipe")->geometry.radius, 0.5 * ((1.2 + 0.8) / 2.0));  // 0.5
+    EXPECT_EQ(actual.find("pipe")->geometry.length, 2 * 1.5);
+    EXPECT_EQ(actual.find("ball")->geometry.radius, 0.3 * ((1.5 + 0.9 + 0.6) / 3.0));
+    EXPECT_DOUBLE_EQ(actual.find("ball")->geometry.radius, 0.3);
+    EXPECT_EQ(actual.find("crate")->geometry.size, Eigen::Vector3d(2, 1, 3));
+}
+
 // A scenario may live in another folder than the manifest: an unexpected mesh
 // element's file is found beside the scenario, as a manifest's is beside the manifest.
 TEST(Scenario, UnexpectedMeshFileIsRelativeToTheScenario) {
