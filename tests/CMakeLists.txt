@@ -30,6 +30,24 @@ else()
                   "python3-jsonschema): the JSON schema test is left out")
 endif()
 
+# Every Gazebo world `deltaseek generate world` writes parses as XML with one <model>
+# per element (python3's xml.etree; PyYAML reads the ground truth's counts).
+find_program(DELTASEEK_SDF_PYTHON NAMES python3)
+if(DELTASEEK_SDF_PYTHON)
+  execute_process(COMMAND ${DELTASEEK_SDF_PYTHON} -c "import yaml, xml.etree.ElementTree"
+    RESULT_VARIABLE deltaseek_pyyaml_missing OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(DELTASEEK_SDF_PYTHON AND NOT deltaseek_pyyaml_missing)
+  add_test(NAME SdfWorlds.ParseWithOneModelPerElement
+    COMMAND ${DELTASEEK_SDF_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/generate/check_sdf_worlds.py
+            $<TARGET_FILE:deltaseek_cli> ${PROJECT_SOURCE_DIR}
+            ${PROJECT_SOURCE_DIR}/../shared/reference/deltaseek
+            ${CMAKE_CURRENT_BINARY_DIR}/sdf_worlds)
+else()
+  message(WARNING "deltaseek: python3 with PyYAML not found (apt-get install "
+                  "python3-yaml): the SDF world test is left out")
+endif()
+
 # A short run of the mutation campaign (docs/hardening.md): 60 mutated cases of each
 # input kind (10 of the ERS file) must all be refused or read cleanly, with no crash,
 # hang, out-of-memory, garbage accepted or badly formed message.

@@ -245,7 +245,8 @@ TEST(SdfWorld, MeshIsNamedRelativeToTheOutputFolderAndPlacedExactly) {
                 fs::path(wall.geometry.mesh_file).parent_path().filename().string() +
                 "/" + fs::path(wall.geometry.mesh_file).filename().string());
         EXPECT_EQ(m.scale, Eigen::Vector3d::Ones());
-        const TriangleMesh named = read_ply((root / "worlds" / m.uri).lexically_normal().string());
+        const TriangleMesh named =
+            read_ply((root / "worlds" / m.uri).lexically_normal().string());
         expect_placed_as_deltaseek(scene->elements[0], m, file_mesh, named);
     }
 }

@@ -34,8 +34,8 @@ void check_file_id(const std::string& id, const std::string& where) {
                            "0123456789_.-") == std::string::npos;
     if (!plain) {
         throw InputError(where, "id '" + id +
-                                    "' cannot name the output files (use letters, "
-                                    "digits, '_', '-' and '.', not first)");
+                                    "' cannot name the output files: use letters, "
+                                    "digits, '_', '-' and '.' (not first)");
     }
 }
 

@@ -177,8 +177,10 @@ MeshPlacement place_mesh(const Element& e, const std::string& model_name,
 void write_geometry(XmlWriter& xml, const Element& e, const MeshPlacement* mesh) {
     if (mesh != nullptr) {
         const Eigen::Isometry3d& m = mesh->model_from_mesh;
-        const Eigen::Vector3d rpy = rpy_from_rotation(m.linear());
-        xml.leaf("pose", numbers(m.translation()) + " " + numbers(rpy));
+        // + 0.0 turns a computed -0 into 0.
+        const Eigen::Vector3d xyz = m.translation().array() + 0.0;
+        const Eigen::Vector3d rpy = rpy_from_rotation(m.linear()).array() + 0.0;
+        xml.leaf("pose", numbers(xyz) + " " + numbers(rpy));
     }
     xml.open("geometry");
     const Geometry& g = e.geometry;
