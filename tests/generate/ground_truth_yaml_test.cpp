@@ -183,5 +183,32 @@ deviations:
     EXPECT_EQ(d[2]["reference_geometry"]["size"][0].Scalar(), "1.0");
 }
 
+TEST(GroundTruth, MeshFilesAreNamedRelativeToTheOutputFolder) {
+    Scene nominal;
+    Element wall;
+    wall.id = "wall";
+    wall.geometry.type = GeometryType::kMesh;
+    wall.geometry.size = {4.0, 0.2, 3.0};
+    wall.geometry.mesh_file = "/data/site/scene/meshes/wall.ply";
+    nominal.elements = {wall};
+    Scenario scenario;
+    scenario.id = "m";
+    Change move;
+    move.id = "d";
+    move.type = ChangeType::kDisplaced;
+    move.target = "wall";
+    move.translation = {0.5, 0.0, 0.0};
+    scenario.changes = {move};
+    const Scene actual = apply_scenario(nominal, scenario);
+    const YAML::Node gt =
+        YAML::Load(ground_truth_yaml(nominal, scenario, actual, "/data/site/worlds"));
+    const YAML::Node d = gt["discrepancies"][0];
+    EXPECT_EQ(d["reference_geometry"]["type"].Scalar(), "mesh");
+    EXPECT_EQ(d["reference_geometry"]["file"].Scalar(), "../scene/meshes/wall.ply");
+    EXPECT_EQ(d["actual_geometry"]["file"].Scalar(), "../scene/meshes/wall.ply");
+    EXPECT_EQ(d["actual_pose"]["xyz"][0].Scalar(), "0.5");
+    EXPECT_EQ(d["magnitude"].Scalar(), "0.5");
+}
+
 }  // namespace
 }  // namespace deltaseek

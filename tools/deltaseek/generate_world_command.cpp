@@ -79,8 +79,8 @@ void run(const WorldOptions& options) {
         gazebo_world = world + "_" + id;
         add_world(bundle.actual, "deviated", gazebo_world);
         const std::string name = id + "_ground_truth.yaml";
-        files.emplace_back(
-            name, ground_truth_yaml(bundle.nominal, bundle.scenario, bundle.actual));
+        files.emplace_back(name, ground_truth_yaml(bundle.nominal, bundle.scenario,
+                                                   bundle.actual, options.out));
         written.push_back(name);
     }
     write_folder_atomically(options.out, files);

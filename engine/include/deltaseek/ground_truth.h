@@ -17,8 +17,10 @@ namespace deltaseek {
 // ‖translation‖ (displaced), ‖rotation‖ (rotated), max|f - 1| (resized), each rounded to
 // 9 decimals as CPython's round(); 1.0 otherwise. `actual` is apply_scenario(nominal,
 // scenario). An element with no ifc_class counts as IfcBuildingElementProxy, the
-// reference's default.
+// reference's default. A mesh geometry's `file` is written relative to `out_dir` (the
+// folder the ground truth goes to, as the worlds name it: sdf_world.h mesh_uri), so the
+// file does not depend on the folder deltaseek ran in.
 std::string ground_truth_yaml(const Scene& nominal, const Scenario& scenario,
-                              const Scene& actual);
+                              const Scene& actual, const std::string& out_dir = "");
 
 }  // namespace deltaseek

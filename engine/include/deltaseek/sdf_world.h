@@ -43,6 +43,11 @@ struct SdfWorld {
 SdfWorld sdf_world(const Scene& scene, const std::vector<Element>& elements,
                    const std::string& world_name, const SdfOptions& options = {});
 
+// `file` as a path relative to the folder `dir` (forward slashes), as the worlds and
+// the ground truth name mesh files; computed on the normalised absolute paths, without
+// touching the file system. Empty `dir`: the current folder.
+std::string mesh_uri(const std::string& file, const std::string& dir);
+
 // `ifc_<cleaned[:48]>_<sha1(id)[:8]>`: cleaned is the id with each run of characters
 // outside [A-Za-z0-9_] replaced by `_` and `_` stripped at both ends (`element` when
 // nothing is left); the SHA-1 is of the id's UTF-8 bytes, in lower-case hex.

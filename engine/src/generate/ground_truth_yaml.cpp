@@ -5,6 +5,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "deltaseek/sdf_world.h"
 #include "io/python_repr.h"
 #include "scene/scene_emit_yaml.h"
 
@@ -47,16 +48,20 @@ void emit_pose_or_null(YAML::Emitter& out, const Element* element) {
     yaml_emit::emit_pose(out, element->pose, python_repr);
 }
 
-void emit_geometry_or_null(YAML::Emitter& out, const Element* element) {
+void emit_geometry_or_null(YAML::Emitter& out, const Element* element,
+                           const std::string& out_dir) {
     if (element == nullptr) {
         out << YAML::Null;
         return;
     }
-    yaml_emit::emit_geometry(out, element->geometry, python_repr);
+    Geometry geometry = element->geometry;
+    if (geometry.type == GeometryType::kMesh)
+        geometry.mesh_file = mesh_uri(geometry.mesh_file, out_dir);
+    yaml_emit::emit_geometry(out, geometry, python_repr);
 }
 
 void emit_discrepancy(YAML::Emitter& out, const Change& change, const Scene& nominal,
-                      const Scene& actual) {
+                      const Scene& actual, const std::string& out_dir) {
     const Element* reference =
         change.type == ChangeType::kUnexpected ? nullptr : nominal.find(change.target);
     const Element* now =
@@ -80,16 +85,16 @@ void emit_discrepancy(YAML::Emitter& out, const Change& change, const Scene& nom
     out << YAML::Key << "actual_pose" << YAML::Value;
     emit_pose_or_null(out, now);
     out << YAML::Key << "reference_geometry" << YAML::Value;
-    emit_geometry_or_null(out, reference);
+    emit_geometry_or_null(out, reference, out_dir);
     out << YAML::Key << "actual_geometry" << YAML::Value;
-    emit_geometry_or_null(out, now);
+    emit_geometry_or_null(out, now, out_dir);
     out << YAML::EndMap;
 }
 
 }  // namespace
 
 std::string ground_truth_yaml(const Scene& nominal, const Scenario& scenario,
-                              const Scene& actual) {
+                              const Scene& actual, const std::string& out_dir) {
     YAML::Emitter out;
     out.SetBoolFormat(YAML::TrueFalseBool);
     out.SetNullFormat(YAML::LowerNull);
@@ -108,7 +113,7 @@ std::string ground_truth_yaml(const Scene& nominal, const Scenario& scenario,
     out << YAML::EndMap;
     out << YAML::Key << "discrepancies" << YAML::Value << YAML::BeginSeq;
     for (const Change& change : scenario.changes)
-        emit_discrepancy(out, change, nominal, actual);
+        emit_discrepancy(out, change, nominal, actual, out_dir);
     out << YAML::EndSeq;
     out << YAML::EndMap;
     return std::string(out.c_str()) + "\n";

@@ -135,12 +135,6 @@ fs::path absolute_normal(const std::string& path) {
     return (path.empty() ? fs::current_path() : fs::absolute(path)).lexically_normal();
 }
 
-std::string relative_uri(const std::string& file, const std::string& out_dir) {
-    const fs::path target = absolute_normal(file);
-    const fs::path relative = target.lexically_relative(absolute_normal(out_dir));
-    return relative.empty() ? target.generic_string() : relative.generic_string();
-}
-
 MeshPlacement place_mesh(const Element& e, const std::string& model_name,
                          const SdfOptions& options, FileSet& meshes) {
     const Eigen::Matrix4d& world_from_file = e.geometry.world_from_file;
@@ -157,7 +151,7 @@ MeshPlacement place_mesh(const Element& e, const std::string& model_name,
                                .maxCoeff() < kOrthonormalTolerance;
     Eigen::Isometry3d world_from_mesh = Eigen::Isometry3d::Identity();
     if (exact) {
-        placement.uri = relative_uri(e.geometry.mesh_file, options.out_dir);
+        placement.uri = mesh_uri(e.geometry.mesh_file, options.out_dir);
         placement.scale = scale;
         world_from_mesh.linear() = rotation;
         world_from_mesh.translation() = shift;
@@ -240,6 +234,12 @@ void write_model(XmlWriter& xml, const Element& e, const SdfOptions& options,
 }
 
 }  // namespace
+
+std::string mesh_uri(const std::string& file, const std::string& dir) {
+    const fs::path target = absolute_normal(file);
+    const fs::path relative = target.lexically_relative(absolute_normal(dir));
+    return relative.empty() ? target.generic_string() : relative.generic_string();
+}
 
 std::string sdf_model_name(const std::string& id) {
     std::string cleaned;
