@@ -70,6 +70,19 @@ def main():
                   '  - id: box\n    type: unexpected\n    element: {id: box, pose: {xyz: [1, 1, 0.5]}, '
                   'geometry: {type: cylinder, radius: 0.3, length: 1}}\n')
     runs.append(('mesh', ['--manifest', manifest, '--scenario', scenario]))
+    # A wall turned 30 degrees, resized along its own x: a shear of the world-frame
+    # PLY, so the deviated world names a transformed copy written beside it.
+    turned_scene = os.path.join(work, 'turned_scene')
+    run(cli, 'import', '--quiet', '--geometry', 'mesh', '--ifc',
+        os.path.join(source, 'scenes/fixtures/ifc/rotated_placement.ifc'), '--out',
+        turned_scene)
+    manifest = os.path.join(turned_scene, 'nominal.yaml')
+    wall = yaml.safe_load(open(manifest))['elements'][0]['id']
+    scenario = os.path.join(turned_scene, 'longer.yaml')
+    with open(scenario, 'w') as out:
+        out.write('scenario: {id: longer}\ndeviations:\n'
+                  f'  - {{id: r, type: resized, target: "{wall}", scale_factors: [1.5, 1, 1]}}\n')
+    runs.append(('sheared', ['--manifest', manifest, '--scenario', scenario]))
     checked = 0
     for name, args in runs:
         out = os.path.join(work, name)
@@ -79,6 +92,9 @@ def main():
         check_world(nominal_sdf, summary['nominal_element_count'])
         check_world(deviated_sdf, summary['actual_element_count'])
         checked += 2
+    sheared = os.path.join(work, 'sheared')
+    copies = os.listdir(os.path.join(sheared, 'longer_deviated_meshes'))
+    assert len(copies) == 1 and copies[0].endswith('.ply'), copies
     print(f'{checked} worlds parse with one <model> per element')
 
 
