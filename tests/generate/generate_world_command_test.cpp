@@ -72,6 +72,10 @@ TEST(GenerateWorldCommand, SceneFolderAndManifestAlone) {
     EXPECT_EQ(test::read_file((out / "hall_b_ablation_deviated.sdf").string()),
               test::read_file(test::source_dir() +
                               "/tests/generate/golden/hall_b_ablation_deviated.sdf"));
+    EXPECT_EQ(
+        test::read_file((out / "hall_b_ablation_ground_truth.yaml").string()),
+        test::read_file(test::source_dir() +
+                        "/tests/generate/golden/hall_b_ablation_ground_truth.yaml"));
     // Without a scenario: the nominal world only, named after the manifest's file.
     const fs::path alone = fresh_dir("alone");
     r = test::run_cli("generate world --manifest " + test::hall_b_dir() +
