@@ -11,7 +11,7 @@ packages=(
   libembree-dev libeigen3-dev libassimp-dev
   libgtest-dev libbenchmark-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
-  python3 python3-jsonschema
+  python3 python3-jsonschema python3-yaml
 )
 if [[ "${1:-}" == asan ]]; then
   packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
