@@ -21,6 +21,7 @@
 #include <assimp/Importer.hpp>
 
 #include "deltaseek/error.h"
+#include "scene/class_rgba.h"
 #include "scene/ifc_child_process.h"
 #include "scene/ifc_step_scan.h"
 #include "scene/polygon_clip.h"
@@ -65,15 +66,6 @@ bool is_structure(const std::string& step_class) {
         "IFCSPACE", "IFCOPENINGELEMENT", "IFCPROJECT",
         "IFCGRID",  "IFCANNOTATION",     "IFCVIRTUALELEMENT"};
     return kStructure.count(step_class) > 0;
-}
-
-// The colours of the reference manifests (ers_nominal.yaml), by class.
-Eigen::Vector4d class_rgba(const std::string& ifc_class) {
-    if (ifc_class.rfind("IfcDoor", 0) == 0) return {0.55, 0.32, 0.14, 1.0};
-    if (ifc_class.rfind("IfcWall", 0) == 0) return {0.72, 0.69, 0.62, 1.0};
-    if (ifc_class.rfind("IfcSlab", 0) == 0) return {0.5, 0.5, 0.48, 1.0};
-    if (ifc_class.rfind("IfcWindow", 0) == 0) return {0.25, 0.55, 0.72, 0.55};
-    return {0.65, 0.68, 0.72, 1.0};
 }
 
 std::string lower(std::string s) {
@@ -607,7 +599,8 @@ IfcImportResult import_ifc(const std::string& path, const IfcImportOptions& opti
 
 std::string ifc_reader_version() {
     return "assimp " + std::to_string(aiGetVersionMajor()) + "." +
-           std::to_string(aiGetVersionMinor()) + "." + std::to_string(aiGetVersionPatch());
+           std::to_string(aiGetVersionMinor()) + "." +
+           std::to_string(aiGetVersionPatch());
 }
 
 }  // namespace deltaseek
