@@ -67,6 +67,16 @@ def main():
         run(binary, ["study", "--json", "--quiet", "--out", str(out)])
         check(store, "study.schema.json", json.loads((out / "study.json").read_text()),
               "study --out DIR: study.json")
+        # A generated storey: unreachable pairs, a study with no changes.
+        storey = pathlib.Path(work) / "storey"
+        subprocess.run([binary, "generate", "storey", "--seed", "1", "--out", str(storey)],
+                       check=True, capture_output=True)
+        for name, args in [
+            ("paths.schema.json", ["paths", "--json", "--scene", str(storey), "--spacing", "1.5"]),
+            ("sweep.schema.json", ["sweep", "--json", "--scene", str(storey)]),
+            ("study.schema.json", ["study", "--json", "--quiet", "--scene", str(storey)]),
+        ]:
+            check(store, name, run(binary, args), "deltaseek " + " ".join(args[:2]) + " (storey)")
     # A schema must be able to fail: a document with its header removed does not pass.
     broken = run(binary, ["paths", "--json"])
     del broken["schema_version"]

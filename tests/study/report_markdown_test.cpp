@@ -101,7 +101,8 @@ TEST(ReportMarkdown, CapabilityPathsEnvelopeRoutesAndFigures) {
     const std::string paths = section(md, "## Path statistics");
     EXPECT_TRUE(contains(paths, "- Pairs: 6 (left out: 0 unreachable, 0 coincident)."));
     EXPECT_TRUE(contains(paths,
-                         "- Ratio: mean 1.041, SD 0.032, min 1.000, max 1.123 (between "
+                         "- Ratio, over the reachable pairs only: mean 1.041, SD 0.032, "
+                         "min 1.000, max 1.123 (between "
                          "(1.000, 1.000) and (2.500, 2.000))."))
         << paths;
     const std::string envelope = section(md, "## Vertical sensing envelope");

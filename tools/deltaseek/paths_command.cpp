@@ -52,11 +52,26 @@ void run(const PathsOptions& options) {
             "inflation\n",
             occupancy.rows(), occupancy.cols(), occupancy.resolution(),
             c(occupancy.origin().x()), c(occupancy.origin().y()), occupancy.inflation());
+    // The ratios are over the reachable pairs only: an unreachable pair has no
+    // drivable distance, and is counted, never averaged.
     appendf(text, "%d pairs of %zu candidate positions (%d unreachable)\n", stats.pairs,
             candidates.positions.size(), stats.unreachable_pairs);
-    appendf(text,
-            "drivable / straight-line distance: mean %.4f, SD %.4f, min %.4f, max %.4f\n",
-            stats.mean_ratio, stats.sd_ratio, stats.min_ratio, stats.max_ratio);
+    if (stats.unreachable_pairs > 0 || stats.coincident_pairs > 0) {
+        appendf(text,
+                "%d pairs left out of the ratios: %d unreachable (no drivable path), %d "
+                "coincident\n",
+                stats.unreachable_pairs + stats.coincident_pairs, stats.unreachable_pairs,
+                stats.coincident_pairs);
+    }
+    if (stats.pairs == 0) {
+        appendf(text, "drivable / straight-line distance: no reachable pair, no ratio\n");
+    } else {
+        appendf(text,
+                "drivable / straight-line distance over the %d reachable pairs only: "
+                "mean %.4f, SD %.4f, min %.4f, max %.4f\n",
+                stats.pairs, stats.mean_ratio, stats.sd_ratio, stats.min_ratio,
+                stats.max_ratio);
+    }
     if (stats.max_pair_first >= 0) {
         const auto& a = candidates.positions[stats.max_pair_first];
         const auto& b = candidates.positions[stats.max_pair_second];

@@ -103,12 +103,19 @@ json capability_entry(const Capability& capability, const Scenario& scenario) {
             {"distinct_poses", capability.poses.size()}};
 }
 
+// The ratios are over the reachable pairs only (`pairs`); with none they are null.
 json paths_entry(const PathStatistics& paths) {
+    const auto ratio = [&](double value) {
+        return paths.pairs > 0 ? json(rounded(value, 4)) : json(nullptr);
+    };
     return {{"pairs", paths.pairs},
             {"unreachable_pairs", paths.unreachable_pairs},
-            {"ratio_mean", rounded(paths.mean_ratio, 4)},
-            {"ratio_sd", rounded(paths.sd_ratio, 4)},
-            {"ratio_max", rounded(paths.max_ratio, 4)},
+            {"coincident_pairs", paths.coincident_pairs},
+            {"ratios_over", "reachable_pairs"},
+            {"ratio_mean", ratio(paths.mean_ratio)},
+            {"ratio_sd", ratio(paths.sd_ratio)},
+            {"ratio_min", ratio(paths.min_ratio)},
+            {"ratio_max", ratio(paths.max_ratio)},
             {"resolution", rounded(paths.resolution, 4)},
             {"inflation", rounded(paths.inflation, 4)}};
 }

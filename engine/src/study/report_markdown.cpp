@@ -303,7 +303,12 @@ void paths_section(std::string& out, const StudyResult& result) {
     out += "- Pairs: " + std::to_string(p.pairs) +
            " (left out: " + std::to_string(p.unreachable_pairs) + " unreachable, " +
            std::to_string(p.coincident_pairs) + " coincident).\n";
-    out += "- Ratio: mean " + fixed(p.mean_ratio, 3) + ", SD " + fixed(p.sd_ratio, 3) +
+    if (p.pairs == 0) {
+        out += "- Ratio: none (no reachable pair).\n\n";
+        return;
+    }
+    out += "- Ratio, over the reachable pairs only: mean " + fixed(p.mean_ratio, 3) +
+           ", SD " + fixed(p.sd_ratio, 3) +
            ", min " + fixed(p.min_ratio, 3) + ", max " + fixed(p.max_ratio, 3);
     const int n = static_cast<int>(result.candidates.positions.size());
     if (p.max_pair_first >= 0 && p.max_pair_second >= 0 && p.max_pair_first < n &&

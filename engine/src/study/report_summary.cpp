@@ -99,10 +99,21 @@ std::string study_summary(const StudyResult& study, const SceneBundle& bundle) {
             "m, chassis %.1f m\n",
             *study.median_wrist, *study.median_chassis);
     }
-    text += format(
-        "drivable / straight-line distance over %d pairs: mean %.3f, SD %.3f, max %.2f\n",
-        study.paths.pairs, study.paths.mean_ratio, study.paths.sd_ratio,
-        study.paths.max_ratio);
+    if (study.paths.pairs == 0) {
+        text += format("drivable / straight-line distance: no reachable pair (%d unreachable)\n",
+                       study.paths.unreachable_pairs);
+    } else if (study.paths.unreachable_pairs > 0) {
+        text += format(
+            "drivable / straight-line distance over the %d reachable pairs (%d unreachable "
+            "left out): mean %.3f, SD %.3f, max %.2f\n",
+            study.paths.pairs, study.paths.unreachable_pairs, study.paths.mean_ratio,
+            study.paths.sd_ratio, study.paths.max_ratio);
+    } else {
+        text += format(
+            "drivable / straight-line distance over %d pairs: mean %.3f, SD %.3f, max %.2f\n",
+            study.paths.pairs, study.paths.mean_ratio, study.paths.sd_ratio,
+            study.paths.max_ratio);
+    }
     text += format("vertical reach: chassis %.3f m, wrist %.3f m",
                    study.envelope.chassis.reach, study.envelope.wrist_reach);
     if (study.envelope.ceiling) {
