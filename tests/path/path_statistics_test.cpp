@@ -10,9 +10,12 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "deltaseek/candidate_poses.h"
 #include "deltaseek/manifest.h"
+#include "deltaseek/provenance.h"
+#include "deltaseek/reports.h"
 #include "relaxed_field.h"
 #include "test_paths.h"
 
@@ -106,6 +109,48 @@ TEST(PathStatistics, LeavesOutUnreachableAndCoincidentPairs) {
     EXPECT_EQ(none.pairs, 0);
     EXPECT_EQ(none.mean_ratio, 0.0);
     EXPECT_EQ(none.max_pair_first, -1);
+}
+
+// Every pair unreachable (each position in its own pocket): no ratio at all, every
+// figure finite, and the JSON says so with nulls.
+TEST(PathStatistics, EveryPairUnreachable) {
+    const DrivableDistance distance(grid_from_text({
+        ".#.#.",
+        ".#.#.",
+    }));
+    const std::vector<Eigen::Vector2d> positions = {{0.0, 0.0}, {2.0, 1.0}, {4.0, 0.0}};
+    for (const int threads : {1, 2}) {
+        const PathStatistics stats =
+            path_statistics(positions, distance, {.threads = threads});
+        EXPECT_EQ(stats.pairs, 0);
+        EXPECT_EQ(stats.unreachable_pairs, 3);
+        EXPECT_EQ(stats.coincident_pairs, 0);
+        for (const double v :
+             {stats.mean_ratio, stats.sd_ratio, stats.min_ratio, stats.max_ratio}) {
+            EXPECT_EQ(v, 0.0);
+        }
+        EXPECT_EQ(stats.max_pair_first, -1);
+        EXPECT_EQ(stats.max_pair_second, -1);
+    }
+    const auto doc = nlohmann::json::parse(
+        paths_json(Provenance{"paths", {}, {}}, path_statistics(positions, distance)));
+    EXPECT_EQ(doc["pairs"], 0);
+    EXPECT_EQ(doc["unreachable_pairs"], 3);
+    EXPECT_EQ(doc["ratios_over"], "reachable_pairs");
+    for (const char* key : {"ratio_mean", "ratio_sd", "ratio_min", "ratio_max"}) {
+        EXPECT_TRUE(doc[key].is_null()) << key;
+    }
+    // One reachable pair among unreachable ones: the ratios are that pair's.
+    const std::vector<Eigen::Vector2d> some = {{0.0, 0.0}, {4.0, 0.0}, {0.0, 1.0}};
+    const PathStatistics one = path_statistics(some, distance);
+    EXPECT_EQ(one.pairs, 1);
+    EXPECT_EQ(one.unreachable_pairs, 2);
+    EXPECT_NEAR(one.mean_ratio, 1.0, 1e-12);
+    EXPECT_EQ(one.sd_ratio, 0.0);
+    const auto with_one =
+        nlohmann::json::parse(paths_json(Provenance{"paths", {}, {}}, one));
+    EXPECT_DOUBLE_EQ(with_one["ratio_mean"].get<double>(), 1.0);
+    EXPECT_EQ(with_one["unreachable_pairs"], 2);
 }
 
 using test_support::relaxed_field;
