@@ -308,8 +308,8 @@ void paths_section(std::string& out, const StudyResult& result) {
         return;
     }
     out += "- Ratio, over the reachable pairs only: mean " + fixed(p.mean_ratio, 3) +
-           ", SD " + fixed(p.sd_ratio, 3) +
-           ", min " + fixed(p.min_ratio, 3) + ", max " + fixed(p.max_ratio, 3);
+           ", SD " + fixed(p.sd_ratio, 3) + ", min " + fixed(p.min_ratio, 3) + ", max " +
+           fixed(p.max_ratio, 3);
     const int n = static_cast<int>(result.candidates.positions.size());
     if (p.max_pair_first >= 0 && p.max_pair_second >= 0 && p.max_pair_first < n &&
         p.max_pair_second < n) {

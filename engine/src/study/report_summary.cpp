@@ -100,17 +100,20 @@ std::string study_summary(const StudyResult& study, const SceneBundle& bundle) {
             *study.median_wrist, *study.median_chassis);
     }
     if (study.paths.pairs == 0) {
-        text += format("drivable / straight-line distance: no reachable pair (%d unreachable)\n",
-                       study.paths.unreachable_pairs);
+        text += format(
+            "drivable / straight-line distance: no reachable pair (%d unreachable)\n",
+            study.paths.unreachable_pairs);
     } else if (study.paths.unreachable_pairs > 0) {
         text += format(
-            "drivable / straight-line distance over the %d reachable pairs (%d unreachable "
+            "drivable / straight-line distance over the %d reachable pairs (%d "
+            "unreachable "
             "left out): mean %.3f, SD %.3f, max %.2f\n",
             study.paths.pairs, study.paths.unreachable_pairs, study.paths.mean_ratio,
             study.paths.sd_ratio, study.paths.max_ratio);
     } else {
         text += format(
-            "drivable / straight-line distance over %d pairs: mean %.3f, SD %.3f, max %.2f\n",
+            "drivable / straight-line distance over %d pairs: mean %.3f, SD %.3f, max "
+            "%.2f\n",
             study.paths.pairs, study.paths.mean_ratio, study.paths.sd_ratio,
             study.paths.max_ratio);
     }
