@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <regex>
 #include <string_view>
+#include <utility>
 
 #include "deltaseek/atomic_file.h"
 #include "io/python_repr.h"
@@ -93,27 +94,35 @@ std::uint32_t next_code_point(const std::string& text, std::size_t& i) {
     return value;
 }
 
-// A double-quoted scalar: printable ASCII as is, the rest escaped as PyYAML does
-// without allow_unicode (\uXXXX for non-ASCII text).
+// PyYAML's named escapes (emitter.py ESCAPE_REPLACEMENTS); nullptr for the rest.
+const char* named_escape(std::uint32_t c) {
+    static constexpr std::pair<std::uint32_t, const char*> kNamed[] = {
+        {0x00, "0"},  {0x07, "a"}, {0x08, "b"}, {0x09, "t"},   {0x0a, "n"},
+        {0x0b, "v"},  {0x0c, "f"}, {0x0d, "r"}, {0x1b, "e"},   {'"', "\""},
+        {'\\', "\\"}, {0x85, "N"}, {0xa0, "_"}, {0x2028, "L"}, {0x2029, "P"}};
+    for (const auto& [code, name] : kNamed) {
+        if (code == c) return name;
+    }
+    return nullptr;
+}
+
+// A double-quoted scalar as PyYAML writes one without allow_unicode: printable
+// ASCII as is, the named escapes, then \xXX, \uXXXX or \UXXXXXXXX.
 std::string double_quoted(const std::string& text) {
     std::string out = "\"";
     for (std::size_t i = 0; i < text.size();) {
         const std::uint32_t c = next_code_point(text, i);
-        char escape[16];
-        if (c == '"' || c == '\\') {
+        if (const char* name = named_escape(c)) {
             out += '\\';
-            out += static_cast<char>(c);
-        } else if (c == '\n') {
-            out += "\\n";
-        } else if (c == '\t') {
-            out += "\\t";
+            out += name;
         } else if (c >= 0x20 && c <= 0x7e) {
             out += static_cast<char>(c);
-        } else if (c <= 0xffff) {
-            std::snprintf(escape, sizeof escape, "\\u%04X", c);
-            out += escape;
         } else {
-            std::snprintf(escape, sizeof escape, "\\U%08X", c);
+            char escape[16];
+            const char* format = c <= 0xff     ? "\\x%02X"
+                                 : c <= 0xffff ? "\\u%04X"
+                                               : "\\U%08X";
+            std::snprintf(escape, sizeof escape, format, static_cast<unsigned>(c));
             out += escape;
         }
     }
