@@ -3,6 +3,7 @@
 #include <climits>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -66,12 +67,13 @@ void run(ScenarioOptions& options) {
               << scenario.seed << "\n";
 }
 
+// MIN MAX, each in [0, max]; MIN > MAX is refused by the sampler.
 void add_range(CLI::App& command, const char* name, std::vector<double>& range,
-               const std::string& what) {
+               double max, const std::string& what) {
     command.add_option(name, range, what)
         ->expected(2)
         ->capture_default_str()
-        ->check(finite_in_range(-1e6, 1e6));
+        ->check(finite_in_range(0.0, max));
 }
 
 void setup(CLI::App& generate) {
@@ -116,14 +118,16 @@ void setup(CLI::App& generate) {
                      "1000")
         ->capture_default_str()
         ->check(finite_in_range(0.0, 1000.0));
-    add_range(*command, "--displacement-range", options->displacement,
-              "MIN MAX of a displacement's horizontal length, metres (0 to 1000); the "
-              "vertical part is up to a quarter of it either way");
-    add_range(*command, "--rotation-range", options->rotation,
-              "MIN MAX of a rotation's yaw, radians (0 to 2 pi); roll and pitch are up "
-              "to a tenth of it either way");
-    add_range(*command, "--scale-range", options->scale,
-              "MIN MAX of a resize: one axis scaled by 1 - C or 1 + C (0 to 10)");
+    add_range(*command, "--displacement-range", options->displacement, 1000.0,
+              "MIN MAX of a displacement, metres: its horizontal length m is uniform in "
+              "[MIN, MAX] in a uniform direction, its vertical part uniform in "
+              "+-m/4");
+    add_range(*command, "--rotation-range", options->rotation, 2.0 * std::numbers::pi,
+              "MIN MAX of a rotation, radians: its yaw is +-m, m uniform in [MIN, "
+              "MAX], roll and pitch uniform in +-m/10");
+    add_range(*command, "--scale-range", options->scale, 10.0,
+              "MIN MAX of a resize: one random axis is scaled by 1 - c or 1 + c, c "
+              "uniform in [MIN, MAX] (a factor <= 0.1 becomes 1 + c)");
     command
         ->add_option("--types", options->types,
                      "Comma-separated change types to draw from: displaced, rotated, "
