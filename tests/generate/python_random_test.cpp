@@ -3,10 +3,15 @@
 // back to the same double).
 #include "generate/python_random.h"
 
+#include <algorithm>
 #include <cstdint>
+#include <sstream>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "io/python_repr.h"
+#include "test_paths.h"
 
 namespace deltaseek {
 namespace {
@@ -143,6 +148,59 @@ TEST(PythonRandom, WeightedChoiceBisectsTheCumulativeWeights) {
         EXPECT_EQ(three.weighted_choice(weights3), expected);
     const double zero[] = {0.0, 0.0};
     EXPECT_THROW(three.weighted_choice(zero), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace deltaseek
+
+namespace deltaseek {
+namespace {
+
+// Cross-check against the python3 on this machine, when there is one: 40 seeds (one-
+// and two-word keys), each running random(), getrandbits(40), randrange, sample of
+// a population size on either side of its switch-over, and weighted choices, in one
+// stream.
+TEST(PythonRandom, MatchesTheLocalPythonOnSeededInputs) {
+    if (test::run_command("command -v python3").status != 0) GTEST_SKIP() << "no python3";
+    const char* script =
+        "import random\n"
+        "seeds = [s * 7919 for s in range(30)] + [2**32 + s for s in range(5)] + "
+        "[2**63 - 1 - s for s in range(5)]\n"
+        "for s in seeds:\n"
+        "    r = random.Random(s)\n"
+        "    n = 5 + s % 400\n"
+        "    k = s % min(n, 60)\n"
+        "    out = [repr(r.random()), r.getrandbits(40), r.randrange(1000)]\n"
+        "    out += r.sample(range(n), k)\n"
+        "    out += r.choices(range(4), weights=[0.4, 0.2, 0.2, 0.2], k=5)\n"
+        "    out.append(repr(r.uniform(0.15, 0.6)))\n"
+        "    print(s, *out)\n";
+    const std::string path = test::write_temp_file("python_random_check.py", script);
+    const auto result = test::run_command("python3 " + path);
+    ASSERT_EQ(result.status, 0) << result.err;
+    std::istringstream lines(result.out);
+    std::string line;
+    int checked = 0;
+    const double weights[] = {0.4, 0.2, 0.2, 0.2};
+    while (std::getline(lines, line)) {
+        std::istringstream in(line);
+        std::uint64_t seed = 0;
+        in >> seed;
+        PythonRandom rng(seed);
+        std::ostringstream ours;
+        ours << seed;
+        const auto number = [&ours](double value) { ours << ' ' << python_repr(value); };
+        number(rng.random());
+        ours << ' ' << rng.getrandbits(40) << ' ' << rng.randrange(1000);
+        const std::uint64_t n = 5 + seed % 400;
+        const std::uint64_t k = seed % std::min<std::uint64_t>(n, 60);
+        for (const std::size_t index : rng.sample(n, k)) ours << ' ' << index;
+        for (int i = 0; i < 5; ++i) ours << ' ' << rng.weighted_choice(weights);
+        number(rng.uniform(0.15, 0.6));
+        EXPECT_EQ(ours.str(), line);
+        ++checked;
+    }
+    EXPECT_EQ(checked, 40);
 }
 
 }  // namespace
