@@ -39,6 +39,12 @@ bool resolves_to_non_string(const std::string& text) {
     // Only these first characters start a non-string plain scalar.
     const std::string_view starts = "-+.0123456789~yYnNtTfFoO";
     if (starts.find(text.front()) == std::string_view::npos) return false;
+    // Past 5 characters (.inf, false) only ints, floats and timestamps are left, made
+    // of digits, hex digits, signs, separators and a timestamp's T, Z and blanks.
+    if (text.size() > 5 &&
+        text.find_first_not_of("0123456789abcdefABCDEFxX_.:+-tTZ \t") !=
+            std::string::npos)
+        return false;
     return std::regex_match(text, kBool) || std::regex_match(text, kNull) ||
            std::regex_match(text, kFloat) || std::regex_match(text, kInt) ||
            std::regex_match(text, kTimestamp);
