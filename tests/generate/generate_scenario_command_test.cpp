@@ -112,6 +112,15 @@ TEST(GenerateScenarioCli, BadManifestsAreRejected) {
     });
 }
 
+// Python's int("010") is 10; CLI11 on its own would read the octal 8.
+TEST(GenerateScenarioCli, SeedIsDecimal) {
+    const std::string out = out_holding("seed010.yaml", "");
+    const auto result = test::run_cli("generate scenario --quiet --manifest " + hall_b() +
+                                      " --seed 010 --out " + out);
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_EQ(load_scenario(out, load_manifest(hall_b())).seed, 10);
+}
+
 TEST(GenerateScenarioCli, OutIsRequired) {
     const auto result =
         test::run_cli("generate scenario --seed 1 --manifest " + hall_b());

@@ -1,6 +1,7 @@
 // deltaseek generate scenario: a seeded change scenario for a manifest, drawn as the
 // reference sampler draws it (reference-pipeline §4).
 #include <climits>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <numbers>
@@ -20,6 +21,9 @@ namespace {
 struct ScenarioOptions {
     std::string manifest;
     std::string out;
+    // Read as text and converted in base 10: CLI11 2.1 reads integers with strtoll
+    // base 0, so "010" would be 8 where Python's int("010") is 10.
+    std::string seed;
     SamplerOptions sampler;
     std::vector<double> displacement{0.15, 0.60};
     std::vector<double> rotation{0.10, 0.45};
@@ -49,6 +53,7 @@ std::vector<std::string> split_types(const std::string& text) {
 
 void run(ScenarioOptions& options) {
     SamplerOptions& sampler = options.sampler;
+    sampler.seed = static_cast<int>(std::strtoll(options.seed.c_str(), nullptr, 10));
     sampler.displacement_range = {options.displacement[0], options.displacement[1]};
     sampler.rotation_range = {options.rotation[0], options.rotation[1]};
     sampler.scale_range = {options.scale[0], options.scale[1]};
@@ -102,9 +107,10 @@ void setup(CLI::App& generate) {
         ->required()
         ->check(CLI::ExistingFile);
     command
-        ->add_option("--seed", options->sampler.seed,
+        ->add_option("--seed", options->seed,
                      "Seed of the random stream, a whole number from 0 to 2147483647 "
                      "(the reference's default is 0; we ask for it)")
+        ->type_name("INT")
         ->required()
         ->check(whole_in_range(0, INT_MAX));
     command
