@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <unordered_set>
 
 #include "deltaseek/error.h"
 #include "generate/python_random.h"
@@ -94,9 +93,9 @@ void validate(const Scene& nominal, const SamplerOptions& options) {
                 " rad");
     check_range("--scale-range", options.scale_range, 10.0, "");
     if (options.id.empty()) throw InputError("--id", "must not be empty");
-    const std::string file = nominal.path.empty() ? std::string("scene") : nominal.path;
     if (nominal.elements.empty()) {
-        throw InputError(file, "the manifest has no elements: nothing to sample");
+        throw InputError(nominal.path.empty() ? std::string("scene") : nominal.path,
+                         "the manifest has no elements: nothing to sample");
     }
 }
 
@@ -104,6 +103,24 @@ std::string numbered(const char* prefix, std::size_t i) {
     char text[32];
     std::snprintf(text, sizeof text, "%03zu", i);
     return prefix + std::string(text);
+}
+
+// The ids unexpected-000 .. unexpected-{extra-1} the sampler adds must be free.
+void require_free_object_ids(const Scene& nominal, std::size_t extra) {
+    const std::string prefix = "unexpected-";
+    for (const Element& e : nominal.elements) {
+        if (e.id.rfind(prefix, 0) != 0 || e.id.size() > prefix.size() + 19) continue;
+        const std::string digits = e.id.substr(prefix.size());
+        if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
+            continue;
+        const std::size_t j = std::stoull(digits);
+        if (j >= extra || numbered("unexpected-", j) != e.id) continue;
+        throw InputError(nominal.path.empty() ? std::string("scene") : nominal.path,
+                         e.line,
+                         "element id '" + e.id +
+                             "' is taken: the sampler names its unexpected objects "
+                             "unexpected-000, unexpected-001, ...");
+    }
 }
 
 Eigen::Vector3d rounded6(double x, double y, double z) {
@@ -182,16 +199,7 @@ Scenario sample_changes(const Scene& nominal, const SamplerOptions& options) {
         std::nearbyint(options.density * static_cast<double>(n)));
     const auto extra = static_cast<std::size_t>(
         std::nearbyint(options.unexpected_rate * static_cast<double>(n)));
-    for (std::size_t j = 0; j < extra; ++j) {
-        const std::string id = numbered("unexpected-", j);
-        if (nominal.find(id) != nullptr) {
-            throw InputError(nominal.path.empty() ? std::string("scene") : nominal.path,
-                             nominal.find(id)->line,
-                             "element id '" + id +
-                                 "' is taken: the sampler names its unexpected "
-                                 "objects unexpected-000, unexpected-001, ...");
-        }
-    }
+    require_free_object_ids(nominal, extra);
 
     PythonRandom rng(static_cast<std::uint64_t>(options.seed));
     Scenario scenario;
