@@ -13,6 +13,7 @@
 #include "deltaseek/manifest.h"
 #include "deltaseek/scenario.h"
 #include "deltaseek/scenario_writer.h"
+#include "deltaseek/synthetic_storey.h"
 #include "test_elements.h"
 #include "test_paths.h"
 
@@ -62,6 +63,26 @@ class DemoSampler : public ::testing::Test {
 };
 
 // test_sampling_and_metrics.py: density 0 -> 0, 0.5 -> 4 (round(3.5) = 4), 1 -> 7.
+// The figure: on the 110-element storey (seed 1), density 0.2 and rate 0.05
+// give round(22.0) + round(5.5) = 22 + 6 = 28 deviations (5.5 rounds to even), and the
+// scenario applies to it.
+TEST(StoreySampler, DensityPointTwoGivesTwentyEight) {
+    StoreyOptions storey;
+    storey.seed = 1;
+    const Scene nominal = generate_storey(storey);
+    ASSERT_EQ(nominal.elements.size(), 110u);
+    const Scenario scenario = sample_changes(nominal, with(1, 0.2, 0.05));
+    ASSERT_EQ(scenario.changes.size(), 28u);
+    std::size_t unexpected = 0;
+    std::size_t missing = 0;
+    for (const Change& change : scenario.changes) {
+        unexpected += change.type == ChangeType::kUnexpected ? 1 : 0;
+        missing += change.type == ChangeType::kMissing ? 1 : 0;
+    }
+    EXPECT_EQ(unexpected, 6u);
+    EXPECT_EQ(apply_scenario(nominal, scenario).elements.size(), 110u + 6u - missing);
+}
+
 TEST_F(DemoSampler, DensityGivesTheRoundedCount) {
     EXPECT_EQ(sample_changes(nominal_, with(0, 0.0)).changes.size(), 0u);
     EXPECT_EQ(sample_changes(nominal_, with(0, 0.5)).changes.size(), 4u);

@@ -225,7 +225,10 @@ TEST(CliGenerateStorey, PathsCountsUnreachablePairs) {
         test::run_cli("paths --quiet --spacing 1.5 --scene " + storey_dir());
     ASSERT_EQ(text.status, 0) << text.err;
     EXPECT_FALSE(has_non_finite_text(text.out)) << text.out;
-    EXPECT_NE(text.out.find("(" + std::to_string(unreachable) + " unreachable)"),
+    // The first count is of every pair, reachable or not.
+    EXPECT_NE(text.out.find(std::to_string(p.size() * (p.size() - 1) / 2) + " pairs of " +
+                            std::to_string(p.size()) + " candidate positions (" +
+                            std::to_string(unreachable) + " unreachable)"),
               std::string::npos)
         << text.out;
     EXPECT_NE(

@@ -47,8 +47,8 @@ std::string scene_yaml(const StoreyOptions& o) {
         "name: synthetic_storey_s%lld\n"
         "manifest: nominal.yaml\n"
         "study:\n"
-        "  start: [%.6g, 0.0]   # in the corridor, by its open west end\n"
-        "  budget: %.1f          # route budget, metres of drivable distance\n",
+        "  start: [%.3f, 0.0]   # in the corridor, by its open west end\n"
+        "  budget: %.1f         # route budget, metres of drivable distance\n",
         o.seed, o.seed, start_x, kStoreyBudget);
     return text;
 }

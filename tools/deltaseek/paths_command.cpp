@@ -54,7 +54,8 @@ void run(const PathsOptions& options) {
             c(occupancy.origin().x()), c(occupancy.origin().y()), occupancy.inflation());
     // The ratios are over the reachable pairs only: an unreachable pair has no
     // drivable distance, and is counted, never averaged.
-    appendf(text, "%d pairs of %zu candidate positions (%d unreachable)\n", stats.pairs,
+    const int all_pairs = stats.pairs + stats.unreachable_pairs + stats.coincident_pairs;
+    appendf(text, "%d pairs of %zu candidate positions (%d unreachable)\n", all_pairs,
             candidates.positions.size(), stats.unreachable_pairs);
     if (stats.unreachable_pairs > 0 || stats.coincident_pairs > 0) {
         appendf(text,
