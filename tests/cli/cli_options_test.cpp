@@ -83,6 +83,15 @@ TEST(CliOptions, AbsurdValuesAreRejectedWithReadableBounds) {
     });
 }
 
+// CLI11 reads "010" as octal 8; whole numbers are decimal everywhere.
+TEST(CliOptions, WholeNumbersWithALeadingZeroAreDecimal) {
+    const auto padded = test::run_cli("poses --yaws 010");
+    const auto plain = test::run_cli("poses --yaws 10");
+    ASSERT_EQ(padded.status, 0) << padded.err;
+    EXPECT_EQ(padded.out, plain.out);
+    EXPECT_NE(padded.out, test::run_cli("poses --yaws 8").out);
+}
+
 TEST(CliOptions, ParserErrorsAreOneLine) {
     expect_rejected({
         {"poses --room 1 2 3", "--room: At least 4 required but received 3"},

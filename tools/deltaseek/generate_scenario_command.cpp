@@ -112,7 +112,7 @@ void setup(CLI::App& generate) {
                      "(the reference's default is 0; we ask for it)")
         ->type_name("INT")
         ->required()
-        ->check(whole_in_range(0, INT_MAX));
+        ->transform(whole_in_range(0, INT_MAX));
     command
         ->add_option("--density", options->sampler.density,
                      "Share of the elements that change, 0 to 1")

@@ -86,12 +86,12 @@ void setup(CLI::App& generate) {
         ->add_option("--seed", s.seed,
                      "Seed of the contents' random stream (a whole number >= 0)")
         ->required()
-        ->check(whole_in_range(0, LLONG_MAX));
+        ->transform(whole_in_range(0, LLONG_MAX));
     command->add_option("--world-name", s.world_name, "World name in the manifest")
         ->capture_default_str();
     command->add_option("--rooms-per-side", s.rooms_per_side, "Rooms on each side")
         ->capture_default_str()
-        ->check(whole_in_range(1, 1000));
+        ->transform(whole_in_range(1, 1000));
     command->add_option("--room-width", s.room_width, "Room width along x, metres")
         ->capture_default_str()
         ->check(positive_in_range(0.01, 1000.0));
@@ -118,7 +118,7 @@ void setup(CLI::App& generate) {
         ->add_option("--equipment-per-room", s.equipment_per_room,
                      "Floor-standing items in each room")
         ->capture_default_str()
-        ->check(whole_in_range(0, 100));
+        ->transform(whole_in_range(0, 100));
     command
         ->add_option("--out", options->out,
                      "Scene folder to write (created if missing; its parent must exist)")

@@ -75,6 +75,9 @@ CLI::Validator whole_in_range(long long lo, long long hi) {
             const long long value = std::strtoll(text.c_str(), &end, 10);
             if (end == text.c_str() || *end != '\0' || errno == ERANGE) return message;
             if (value < lo || value > hi) return message;
+            // CLI11 then converts the text with base detection, so "010" would be 8:
+            // hand it the decimal value it was checked as.
+            text = std::to_string(value);
             return {};
         },
         range);

@@ -37,7 +37,7 @@ void add_candidate_options(CLI::App& command, SceneOptions& options) {
     command
         .add_option("--yaws", options.yaws, "Equally spaced base headings per position")
         ->capture_default_str()
-        ->check(whole_in_range(1, 360));
+        ->transform(whole_in_range(1, 360));
     command
         .add_option("--room", options.room,
                     "Candidate-pose rectangle X0 Y0 X1 Y1, metres. Default: the scene's "
@@ -85,7 +85,7 @@ CandidateOptions candidate_options(const SceneOptions& options, const Inputs& in
 
 void add_threads_option(CLI::App& command, int& threads) {
     command.add_option("--threads", threads, "Threads (default: every core)")
-        ->check(whole_in_range(1, 1024));
+        ->transform(whole_in_range(1, 1024));
 }
 
 void add_quiet_option(CLI::App& command, bool& quiet) {
