@@ -1,0 +1,115 @@
+#include <algorithm>
+#include <span>
+#include <unordered_map>
+
+#include "deltaseek/change_scoring.h"
+
+namespace deltaseek {
+namespace {
+
+// The vacated (or removed) nominal element, box or mesh: nothing of it stands in the
+// actual scene, so every actual element may block it (excluded geometry -1). A mesh's
+// file is the one the actual engine has read (a displaced element keeps its file).
+kernels::TargetSamples vacated_samples(const Scene& nominal, const std::string& id,
+                                       const VisibilityEngine& actual) {
+    const Element& element = *nominal.find(id);
+    const TriangleMesh* file = element.geometry.type == GeometryType::kMesh
+                                   ? &actual.mesh_file(element.geometry.mesh_file)
+                                   : nullptr;
+    return element_target_samples(element, -1, file);
+}
+
+}  // namespace
+
+std::vector<ChangeEvidence> change_evidence(const SceneBundle& bundle,
+                                            const VisibilityEngine& actual) {
+    std::unordered_map<std::string, int> actual_index;
+    for (int i = 0; i < static_cast<int>(bundle.actual.elements.size()); ++i) {
+        actual_index.emplace(bundle.actual.elements[i].id, i);
+    }
+    std::vector<ChangeEvidence> evidence;
+    for (const Change& change : bundle.scenario.changes) {
+        ChangeEvidence e;
+        e.change_id = change.id;
+        if (change.type != ChangeType::kMissing) {
+            e.targets.push_back(actual.element_samples(actual_index.at(change.target)));
+        }
+        if (change.type == ChangeType::kMissing ||
+            change.type == ChangeType::kDisplaced) {
+            e.targets.push_back(vacated_samples(bundle.nominal, change.target, actual));
+        }
+        evidence.push_back(std::move(e));
+    }
+    return evidence;
+}
+
+bool is_admissible_count(int visible, int total) {
+    // V >= 0.05 is visible / total >= 1 / 20; 64-bit so no count can overflow.
+    return total > 0 && 20 * static_cast<long long>(visible) >= total;
+}
+
+double EvidenceCounts::visibility(int change, int pose) const {
+    const int t = total(change, pose);
+    return t == 0 ? 0.0 : static_cast<double>(visible(change, pose)) / t;
+}
+
+bool EvidenceCounts::admissible(int change, int pose) const {
+    return is_admissible_count(visible(change, pose), total(change, pose));
+}
+
+Eigen::MatrixXd EvidenceCounts::visibility() const {
+    Eigen::MatrixXd v(visible.rows(), visible.cols());
+    for (int p = 0; p < poses(); ++p) {
+        for (int c = 0; c < changes(); ++c) v(c, p) = visibility(c, p);
+    }
+    return v;
+}
+
+EvidenceCounts score_evidence(const std::vector<ChangeEvidence>& evidence,
+                              const VisibilityEngine& actual,
+                              std::span<const Eigen::Isometry3d> cameras,
+                              const kernels::CameraModel& camera,
+                              kernels::KernelStats* stats) {
+    std::vector<kernels::TargetSamples> targets;
+    for (const ChangeEvidence& e : evidence) {
+        targets.insert(targets.end(), e.targets.begin(), e.targets.end());
+    }
+    const kernels::CountMatrix counts =
+        actual.visible_samples(targets, cameras, camera, stats);
+    const auto changes = static_cast<Eigen::Index>(evidence.size());
+    const auto poses = static_cast<Eigen::Index>(cameras.size());
+    EvidenceCounts result{Eigen::MatrixXi::Zero(changes, poses),
+                          Eigen::MatrixXi::Zero(changes, poses)};
+    int row = 0;
+    for (int c = 0; c < changes; ++c) {
+        for (const kernels::TargetSamples& target : evidence[c].targets) {
+            const int total = static_cast<int>(target.points.size());
+            for (int p = 0; p < poses; ++p) {
+                const int visible = static_cast<int>(counts(row, p));
+                // visible / total > best_visible / best_total, exactly; the first
+                // target keeps a tie.
+                const long long lhs =
+                    static_cast<long long>(visible) * result.total(c, p);
+                const long long rhs =
+                    static_cast<long long>(result.visible(c, p)) * total;
+                if (result.total(c, p) == 0 || lhs > rhs) {
+                    result.visible(c, p) = visible;
+                    result.total(c, p) = total;
+                }
+            }
+            ++row;
+        }
+    }
+    return result;
+}
+
+ChangeScorer::ChangeScorer(const SceneBundle& bundle, VisibilityOptions options)
+    : engine_(bundle.actual, options), evidence_(change_evidence(bundle, engine_)) {}
+
+EvidenceCounts ChangeScorer::score(std::span<const Eigen::Isometry3d> cameras,
+                                   const CameraIntrinsics& intrinsics,
+                                   kernels::KernelStats* stats) const {
+    return score_evidence(evidence_, engine_, cameras, camera_model(intrinsics), stats);
+}
+
+}  // namespace deltaseek
