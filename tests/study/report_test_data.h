@@ -86,21 +86,21 @@ inline ReportInputs report_inputs() {
 
     StudyResult& r = in.result;
     r.scene_name = "synthetic_hall";
-    r.candidates.positions = {{1.0, 1.0}, {1.0, 2.0}, {2.5, 1.0}, {2.5, 2.0}};
+    r.poses.candidates.positions = {{1.0, 1.0}, {1.0, 2.0}, {2.5, 1.0}, {2.5, 2.0}};
     for (int p = 0; p < 4; ++p) {
         for (int y = 0; y < 2; ++y) {
             BasePose b;
-            b.xy = r.candidates.positions[p];
+            b.xy = r.poses.candidates.positions[p];
             b.yaw = y == 0 ? 0.0 : 1.5707963;
             b.position = p;
             b.yaw_index = y;
-            r.candidates.base_poses.push_back(b);
+            r.poses.candidates.base_poses.push_back(b);
         }
     }
-    r.candidates.start_position = 0;
-    r.start = r.candidates.positions[0];
+    r.poses.candidates.start_position = 0;
+    r.start = r.poses.candidates.positions[0];
     for (int b = 0; b < 8; ++b) {
-        for (int k = 0; k < 2; ++k) r.viewpoints.push_back({b, k});
+        for (int k = 0; k < 2; ++k) r.poses.viewpoints.push_back({b, k});
     }
     r.budget = 25.0;
     r.chassis_capability.sensor = Sensor::kChassis;

@@ -36,6 +36,12 @@ using SweepProgress = std::function<void(std::int64_t done, std::int64_t total)>
 // traced in batches of at least 256, which changes neither the counts nor V (each
 // pose's column is computed on its own) and sums the kernel statistics over the
 // batches. Unset (the default), all poses go to the kernel at once.
+Capability sweep_capability(const SceneBundle& bundle, std::vector<SensorPose> poses,
+                            Sensor sensor, const VisibilityEngine& actual,
+                            const CameraIntrinsics& intrinsics,
+                            const SweepProgress& progress = {});
+
+// The same over the candidates' chassis_poses() or wrist_poses().
 Capability sweep_capability(const SceneBundle& bundle, const Robot& robot,
                             const CandidateSet& candidates, Sensor sensor,
                             const VisibilityEngine& actual,

@@ -13,6 +13,7 @@
 #include "deltaseek/envelope.h"
 #include "deltaseek/greedy_route.h"
 #include "deltaseek/path_statistics.h"
+#include "deltaseek/pose_set.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/scene_bundle.h"
 
@@ -36,12 +37,6 @@ struct StudyOptions {
     // null for none. Neither changes any result.
     std::function<void(const std::string& stage, std::int64_t done, std::int64_t total)>
         work_progress;
-};
-
-// A route viewpoint: a base pose and an arm posture (docs/model.md §7 order).
-struct Viewpoint {
-    int base_pose = 0;
-    int posture = 0;
 };
 
 // One change as one configuration's route saw it.
@@ -69,8 +64,7 @@ struct ConfigurationResult {
 
 struct StudyResult {
     std::string scene_name;
-    CandidateSet candidates;
-    std::vector<Viewpoint> viewpoints;  // base pose x posture
+    PoseSet poses;  // candidates, viewpoints (base pose x posture), sensor poses
     Eigen::Vector2d start = Eigen::Vector2d::Zero();
     double budget = 0.0;  // route budget, metres
     std::vector<ConfigurationResult> configurations;

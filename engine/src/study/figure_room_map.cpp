@@ -121,7 +121,7 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
             for (const Point& p : footprint(*e)) grow(p);
         }
     }
-    for (const Point& p : result.candidates.positions) grow(p);
+    for (const Point& p : result.poses.candidates.positions) grow(p);
     grow(result.start);
     if (!std::isfinite(lo.x())) {
         lo = Point(-1.0, -1.0);
@@ -153,7 +153,7 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
         "obstacles in plan). Coloured boxes: the as-built changes by observability "
         "class, "
         "dashed where a nominal box was vacated. Dots: the " +
-        std::to_string(result.candidates.positions.size()) +
+        std::to_string(result.poses.candidates.positions.size()) +
         " candidate base positions. Lines: each configuration's route from the start "
         "through "
         "its stations' base positions, as straight segments (the robot drives the "
@@ -317,7 +317,7 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
     doc.begin_group("candidate positions");
     svg::Style dot;
     dot.fill = "#777777";
-    for (const Point& p : result.candidates.positions) {
+    for (const Point& p : result.poses.candidates.positions) {
         const Point q = to_px(p);
         doc.circle(q.x(), q.y(), 2.2, dot);
     }
@@ -388,11 +388,11 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
         std::optional<Point> previous;
         for (std::size_t s = 0; s < r.route.stations.size(); ++s) {
             const int v = r.route.stations[s].viewpoint;
-            if (v < 0 || v >= static_cast<int>(result.viewpoints.size())) continue;
-            const int b = result.viewpoints[v].base_pose;
-            if (b < 0 || b >= static_cast<int>(result.candidates.base_poses.size()))
+            if (v < 0 || v >= static_cast<int>(result.poses.viewpoints.size())) continue;
+            const int b = result.poses.viewpoints[v].base_pose;
+            if (b < 0 || b >= static_cast<int>(result.poses.candidates.base_poses.size()))
                 continue;
-            const Point xy = result.candidates.base_poses[b].xy;
+            const Point xy = result.poses.candidates.base_poses[b].xy;
             if (previous && (*previous - xy).norm() <= 1e-9) continue;
             previous = xy;
             ++stop_count;

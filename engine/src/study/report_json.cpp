@@ -179,8 +179,8 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
         configurations[to_string(r.configuration)] = std::move(outcomes);
         json stations = json::array();
         for (const RouteStation& s : r.route.stations) {
-            const Viewpoint& v = study.viewpoints[s.viewpoint];
-            const BasePose& base = study.candidates.base_poses[v.base_pose];
+            const Viewpoint& v = study.poses.viewpoints[s.viewpoint];
+            const BasePose& base = study.poses.candidates.base_poses[v.base_pose];
             stations.push_back(
                 {{"base",
                   {rounded(base.xy.x()), rounded(base.xy.y()), rounded(base.yaw, 7)}},
@@ -202,7 +202,7 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
         }
     }
     doc["chassis_capability"] = std::move(chassis_capability);
-    doc["candidate_base_poses"] = study.candidates.base_poses.size();
+    doc["candidate_base_poses"] = study.poses.candidates.base_poses.size();
     doc["start"] = rounded(study.start);
     doc["median_distance_m"] = {{"chassis", optional_number(study.median_chassis, 3)},
                                 {"wrist", optional_number(study.median_wrist, 3)}};

@@ -310,11 +310,11 @@ void paths_section(std::string& out, const StudyResult& result) {
     out += "- Ratio, over the reachable pairs only: mean " + fixed(p.mean_ratio, 3) +
            ", SD " + fixed(p.sd_ratio, 3) + ", min " + fixed(p.min_ratio, 3) + ", max " +
            fixed(p.max_ratio, 3);
-    const int n = static_cast<int>(result.candidates.positions.size());
+    const int n = static_cast<int>(result.poses.candidates.positions.size());
     if (p.max_pair_first >= 0 && p.max_pair_second >= 0 && p.max_pair_first < n &&
         p.max_pair_second < n) {
-        const Eigen::Vector2d& a = result.candidates.positions[p.max_pair_first];
-        const Eigen::Vector2d& b = result.candidates.positions[p.max_pair_second];
+        const Eigen::Vector2d& a = result.poses.candidates.positions[p.max_pair_first];
+        const Eigen::Vector2d& b = result.poses.candidates.positions[p.max_pair_second];
         out += " (between (" + fixed(a.x(), 3) + ", " + fixed(a.y(), 3) + ") and (" +
                fixed(b.x(), 3) + ", " + fixed(b.y(), 3) + "))";
     }
@@ -363,13 +363,13 @@ void envelope_section(std::string& out, const StudyResult& result) {
 std::optional<Eigen::Vector2d> station_xy(const StudyResult& result,
                                           const RouteStation& station) {
     if (station.viewpoint < 0 ||
-        station.viewpoint >= static_cast<int>(result.viewpoints.size())) {
+        station.viewpoint >= static_cast<int>(result.poses.viewpoints.size())) {
         return std::nullopt;
     }
-    const int b = result.viewpoints[station.viewpoint].base_pose;
-    if (b < 0 || b >= static_cast<int>(result.candidates.base_poses.size()))
+    const int b = result.poses.viewpoints[station.viewpoint].base_pose;
+    if (b < 0 || b >= static_cast<int>(result.poses.candidates.base_poses.size()))
         return std::nullopt;
-    return result.candidates.base_poses[b].xy;
+    return result.poses.candidates.base_poses[b].xy;
 }
 
 void routes_section(std::string& out, const StudyResult& result, const Robot& robot) {
@@ -416,12 +416,14 @@ void routes_section(std::string& out, const StudyResult& result, const Robot& ro
             const RouteStation& station = r.route.stations[s];
             std::string x = "—", y = "—", yaw = "—", posture = "—";
             if (station.viewpoint >= 0 &&
-                station.viewpoint < static_cast<int>(result.viewpoints.size())) {
-                const Viewpoint& v = result.viewpoints[station.viewpoint];
+                station.viewpoint < static_cast<int>(result.poses.viewpoints.size())) {
+                const Viewpoint& v = result.poses.viewpoints[station.viewpoint];
                 posture = posture_name(robot, v.posture);
                 if (v.base_pose >= 0 &&
-                    v.base_pose < static_cast<int>(result.candidates.base_poses.size())) {
-                    const BasePose& base = result.candidates.base_poses[v.base_pose];
+                    v.base_pose <
+                        static_cast<int>(result.poses.candidates.base_poses.size())) {
+                    const BasePose& base =
+                        result.poses.candidates.base_poses[v.base_pose];
                     x = fixed(base.xy.x(), 3);
                     y = fixed(base.xy.y(), 3);
                     yaw = fixed(base.yaw, 4);
@@ -458,13 +460,13 @@ std::string study_markdown(const StudyResult& result, const SceneBundle& bundle,
         " a robot finds with its chassis camera, its wrist camera, or both, along a "
         "budgeted route planned on the nominal model";
     if (!robot.name.empty()) out += " (robot " + md(robot.name) + ")";
-    out += ". Candidate poses: " + std::to_string(result.candidates.positions.size()) +
-           " positions, " + std::to_string(result.candidates.base_poses.size()) +
-           " base poses, " + std::to_string(result.chassis_capability.poses.size()) +
-           " distinct chassis and " +
-           std::to_string(result.wrist_capability.poses.size()) +
-           " wrist camera poses (" + std::to_string(robot.postures.size()) +
-           " arm postures).\n\n";
+    out +=
+        ". Candidate poses: " + std::to_string(result.poses.candidates.positions.size()) +
+        " positions, " + std::to_string(result.poses.candidates.base_poses.size()) +
+        " base poses, " + std::to_string(result.chassis_capability.poses.size()) +
+        " distinct chassis and " + std::to_string(result.wrist_capability.poses.size()) +
+        " wrist camera poses (" + std::to_string(robot.postures.size()) +
+        " arm postures).\n\n";
 
     // Each figure stands right after the results it illustrates; the long per-station
     // route tables come last, so a reader sees every figure before them.

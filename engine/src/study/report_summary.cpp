@@ -42,7 +42,7 @@ std::string study_summary(const StudyResult& study, const SceneBundle& bundle) {
         "deltaseek study: %s, %zu changes, %zu candidate base poses, start (%.3f, "
         "%.3f)\n",
         study.scene_name.c_str(), bundle.scenario.changes.size(),
-        study.candidates.base_poses.size(), study.start.x(), study.start.y());
+        study.poses.candidates.base_poses.size(), study.start.x(), study.start.y());
     for (const ConfigurationResult& r : study.configurations) {
         const char* name = to_string(r.configuration);
         // Per observability class, in first-appearance order.

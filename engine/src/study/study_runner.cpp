@@ -27,39 +27,30 @@ struct PlannerVisibility {
     Eigen::MatrixXd wrist;
 };
 
-PlannerVisibility planner_visibility(const SceneBundle& bundle, const Robot& robot,
-                                     const CandidateSet& candidates,
-                                     const std::vector<Viewpoint>& viewpoints,
-                                     const std::vector<int>& wrist_column,
+PlannerVisibility planner_visibility(const SceneBundle& bundle, const PoseSet& poses,
                                      const StudyOptions& options) {
     const VisibilityEngine nominal(bundle.nominal, options.visibility);
     std::vector<kernels::TargetSamples> targets;
     for (int e = 0; e < nominal.element_count(); ++e)
         targets.push_back(nominal.element_samples(e));
     const kernels::CameraModel camera = camera_model(options.camera);
-
-    std::vector<Eigen::Isometry3d> chassis_cameras;
-    for (const SensorPose& pose : chassis_poses(candidates, robot)) {
-        chassis_cameras.push_back(pose.world_from_camera);
-    }
-    std::vector<Eigen::Isometry3d> wrist_cameras;
-    for (const SensorPose& pose : wrist_poses(candidates, robot)) {
-        wrist_cameras.push_back(pose.world_from_camera);
-    }
     const kernels::CountMatrix chassis =
-        nominal.visible_samples(targets, chassis_cameras, camera);
+        nominal.visible_samples(targets, poses.cameras(Sensor::kChassis), camera);
     const kernels::CountMatrix wrist =
-        nominal.visible_samples(targets, wrist_cameras, camera);
+        nominal.visible_samples(targets, poses.cameras(Sensor::kWrist), camera);
 
     PlannerVisibility v;
     const int elements = static_cast<int>(targets.size());
-    v.chassis = Eigen::MatrixXd::Zero(elements, viewpoints.size());
-    v.wrist = Eigen::MatrixXd::Zero(elements, viewpoints.size());
-    for (int i = 0; i < static_cast<int>(viewpoints.size()); ++i) {
+    const int viewpoints = static_cast<int>(poses.viewpoints.size());
+    v.chassis = Eigen::MatrixXd::Zero(elements, viewpoints);
+    v.wrist = Eigen::MatrixXd::Zero(elements, viewpoints);
+    for (int i = 0; i < viewpoints; ++i) {
+        const int chassis_column = poses.column(Sensor::kChassis, i);
+        const int wrist_column = poses.column(Sensor::kWrist, i);
         for (int e = 0; e < elements; ++e) {
             const double total = static_cast<double>(targets[e].points.size());
-            v.chassis(e, i) = chassis(e, viewpoints[i].base_pose) / total;
-            if (wrist_column[i] >= 0) v.wrist(e, i) = wrist(e, wrist_column[i]) / total;
+            v.chassis(e, i) = chassis(e, chassis_column) / total;
+            if (wrist_column >= 0) v.wrist(e, i) = wrist(e, wrist_column) / total;
         }
     }
     return v;
@@ -74,8 +65,7 @@ bool uses(Configuration configuration, Sensor sensor) {
 // a change is first observed at the first station whose evidence V >= 0.05, the
 // wrist camera tried before the chassis camera.
 ConfigurationResult score_route(Configuration configuration, RouteResult route,
-                                const SceneBundle& bundle, const StudyResult& study,
-                                const std::vector<int>& wrist_column) {
+                                const SceneBundle& bundle, const StudyResult& study) {
     ConfigurationResult result;
     result.configuration = configuration;
     result.route = std::move(route);
@@ -87,18 +77,16 @@ ConfigurationResult score_route(Configuration configuration, RouteResult route,
         outcome.type = changes[c].type;
         for (int s = 0; s < static_cast<int>(result.route.stations.size()); ++s) {
             const RouteStation& station = result.route.stations[s];
-            const Viewpoint& viewpoint = study.viewpoints[station.viewpoint];
             for (const Sensor sensor : {Sensor::kWrist, Sensor::kChassis}) {
                 if (!uses(configuration, sensor)) continue;
-                double v = 0.0;
-                if (sensor == Sensor::kChassis) {
-                    v = study.chassis_capability.visibility(c, viewpoint.base_pose);
-                } else if (wrist_column[station.viewpoint] >= 0) {
-                    v = study.wrist_capability.visibility(
-                        c, wrist_column[station.viewpoint]);
-                }
-                outcome.best_visibility = std::max(outcome.best_visibility, v);
-                if (!outcome.detected && is_admissible(v)) {
+                const int column = study.poses.column(sensor, station.viewpoint);
+                if (column < 0) continue;
+                const EvidenceCounts& counts = sensor == Sensor::kChassis
+                                                   ? study.chassis_capability.counts
+                                                   : study.wrist_capability.counts;
+                outcome.best_visibility =
+                    std::max(outcome.best_visibility, counts.visibility(c, column));
+                if (!outcome.detected && counts.admissible(c, column)) {
                     outcome.detected = true;
                     outcome.distance = station.cumulative;
                     outcome.station = s;
@@ -140,67 +128,53 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
                       const StudyOptions& options) {
     StudyResult study;
     study.scene_name = bundle.name;
-    study.candidates = generate_candidates(bundle.nominal, options.candidates);
-    say(options, "candidates: " + std::to_string(study.candidates.positions.size()) +
-                     " positions, " + std::to_string(study.candidates.base_poses.size()) +
+    // Viewpoints in the reference order, base pose (position, yaw) then posture, and
+    // every sensor pose: built once, read by every stage below.
+    study.poses =
+        build_pose_set(generate_candidates(bundle.nominal, options.candidates), robot);
+    const CandidateSet& candidates = study.poses.candidates;
+    say(options, "candidates: " + std::to_string(candidates.positions.size()) +
+                     " positions, " + std::to_string(candidates.base_poses.size()) +
                      " base poses");
-    if (study.candidates.positions.empty()) {
+    if (candidates.positions.empty()) {
         throw InputError(bundle.nominal.path, "no free candidate position in the room");
     }
-    study.start = study.candidates.start();
+    study.start = candidates.start();
     study.budget = options.route.budget;
 
-    // Viewpoints in the reference order: base pose (position, yaw), then posture.
-    // wrist_column maps a viewpoint to its wrist pose (-1 where the camera is too low).
-    const std::vector<SensorPose> wrist = wrist_poses(study.candidates, robot);
-    std::vector<int> wrist_column;
-    int next_wrist = 0;
-    for (int b = 0; b < static_cast<int>(study.candidates.base_poses.size()); ++b) {
-        for (int k = 0; k < static_cast<int>(robot.postures.size()); ++k) {
-            study.viewpoints.push_back({b, k});
-            const bool present = next_wrist < static_cast<int>(wrist.size()) &&
-                                 wrist[next_wrist].base_pose == b &&
-                                 wrist[next_wrist].posture == k;
-            wrist_column.push_back(present ? next_wrist++ : -1);
-        }
-    }
-
-    say(options,
-        "capability sweep: " + std::to_string(study.candidates.base_poses.size()) +
-            " chassis and " + std::to_string(wrist.size()) + " wrist poses");
+    say(options, "capability sweep: " + std::to_string(study.poses.chassis.size()) +
+                     " chassis and " + std::to_string(study.poses.wrist.size()) +
+                     " wrist poses");
     const VisibilityEngine actual(bundle.actual, options.visibility);
     const auto counted = [&options](const std::string& stage) {
         return options.work_progress
-                   ? [&options, stage](std::int64_t done, std::int64_t total) {
-                         options.work_progress(stage, done, total);
-                     }
+                   ? [&options, stage](
+                         std::int64_t done,
+                         std::int64_t
+                             total) { options.work_progress(stage, done, total); }
                    : std::function<void(std::int64_t, std::int64_t)>{};
     };
     study.chassis_capability =
-        sweep_capability(bundle, robot, study.candidates, Sensor::kChassis, actual,
+        sweep_capability(bundle, study.poses.chassis, Sensor::kChassis, actual,
                          options.camera, counted("capability sweep, chassis poses"));
     study.wrist_capability =
-        sweep_capability(bundle, robot, study.candidates, Sensor::kWrist, actual,
+        sweep_capability(bundle, study.poses.wrist, Sensor::kWrist, actual,
                          options.camera, counted("capability sweep, wrist poses"));
 
     say(options, "occupancy grid and drivable distances");
     OccupancyGridOptions grid_options;
     grid_options.inflation = options.candidates.inflation;
     const DrivableDistance distance(OccupancyGrid(bundle.nominal, grid_options));
-    study.paths = path_statistics(study.candidates.positions, distance,
+    study.paths = path_statistics(candidates.positions, distance,
                                   {.threads = options.visibility.threads,
                                    .progress = counted("drivable-distance fields")});
     study.envelope =
         vertical_envelope(robot, options.camera, &bundle.nominal, &bundle.scenario);
 
     say(options, "planner visibility over the nominal model: " +
-                     std::to_string(study.viewpoints.size()) + " viewpoints");
-    const PlannerVisibility planner = planner_visibility(
-        bundle, robot, study.candidates, study.viewpoints, wrist_column, options);
-    std::vector<Eigen::Vector2d> viewpoint_xy;
-    for (const Viewpoint& v : study.viewpoints) {
-        viewpoint_xy.push_back(study.candidates.base_poses[v.base_pose].xy);
-    }
+                     std::to_string(study.poses.viewpoints.size()) + " viewpoints");
+    const PlannerVisibility planner = planner_visibility(bundle, study.poses, options);
+    const std::vector<Eigen::Vector2d> viewpoint_xy = study.poses.viewpoint_xy();
     for (const Configuration configuration : options.configurations) {
         const Eigen::MatrixXd v =
             configuration == Configuration::kChassis ? planner.chassis
@@ -213,7 +187,7 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
                          std::to_string(route.stations.size()) + " stations, " +
                          std::to_string(route.budget_used) + " m");
         study.configurations.push_back(
-            score_route(configuration, std::move(route), bundle, study, wrist_column));
+            score_route(configuration, std::move(route), bundle, study));
     }
 
     const ConfigurationResult* chassis = nullptr;

@@ -10,10 +10,19 @@ Capability sweep_capability(const SceneBundle& bundle, const Robot& robot,
                             const VisibilityEngine& actual,
                             const CameraIntrinsics& intrinsics,
                             const SweepProgress& progress) {
+    return sweep_capability(bundle,
+                            sensor == Sensor::kChassis ? chassis_poses(candidates, robot)
+                                                       : wrist_poses(candidates, robot),
+                            sensor, actual, intrinsics, progress);
+}
+
+Capability sweep_capability(const SceneBundle& bundle, std::vector<SensorPose> poses,
+                            Sensor sensor, const VisibilityEngine& actual,
+                            const CameraIntrinsics& intrinsics,
+                            const SweepProgress& progress) {
     Capability capability;
     capability.sensor = sensor;
-    capability.poses = sensor == Sensor::kChassis ? chassis_poses(candidates, robot)
-                                                  : wrist_poses(candidates, robot);
+    capability.poses = std::move(poses);
     std::vector<Eigen::Isometry3d> cameras;
     cameras.reserve(capability.poses.size());
     for (const SensorPose& pose : capability.poses)
