@@ -26,6 +26,7 @@
 #include "deltaseek/provenance.h"
 #include "deltaseek/reports.h"
 #include "deltaseek/robot.h"
+#include "deltaseek/route_paths.h"
 #include "deltaseek/scenario.h"
 #include "deltaseek/scenario_writer.h"
 #include "deltaseek/scene.h"

@@ -30,6 +30,58 @@ struct GridLocation {
     bool snapped() const { return !(cell == free_cell); }
 };
 
+// The shortest drivable path between two points (docs/paths.md, "The driven path").
+//
+// points: the raw `from`, the centres of the cells from free_cell(from) to
+// free_cell(to) along the path (8-neighbours, each free), the raw `to`; when both
+// points have the same nearest cell, just [from, to].
+//
+// length is the drivable distance DrivableDistance::distance charges, exactly. It
+// is NOT the sum of the segment lengths: a snap leg (raw point to the centre of the
+// cell it snapped to) is charged its snap length, but the leg from a raw point that
+// did not snap to the centre of its own cell is charged nothing. So
+//   |sum of segment lengths - length| <= offset(from) + offset(to),
+// offset(p) = |p - centre(cell(p))| for a point that did not snap, 0 for one that
+// did (unpaid_offsets() below). Same cell: both are |from - to|.
+//
+// charged[i] is the charged length from points[0] to points[i]: 0 at the start,
+// snap(from) at the first centre, snap(from) + D(first centre, centre i) (from the
+// integer step counts, as distance() computes D) at each centre, and `length` at the
+// last point; non-decreasing.
+struct DrivenPath {
+    std::vector<Eigen::Vector2d> points;
+    std::vector<double> charged;  // one per point
+    double length = 0.0;
+    // The in-cell offsets of the raw endpoints that `length` does not pay.
+    double unpaid_offsets = 0.0;
+    // Sum of |points[i + 1] - points[i]|.
+    double geometric_length() const;
+};
+
+// A point on a driven path at a given charged arclength.
+struct PathSample {
+    Eigen::Vector2d xy = Eigen::Vector2d::Zero();
+    double arclength = 0.0;  // charged metres from the path's start
+    double yaw = 0.0;        // heading of travel, radians, atan2(dy, dx)
+};
+
+// Samples a driven path at charged arclengths 0, step, 2 * step, ... (k * step, not a
+// running sum) below `length`, and at `length` itself (so a path gives at least one
+// sample, and the last one's arclength == length exactly).
+//
+// Position: within a segment charged c > 0 the point moves linearly with the charged
+// arclength (a cell-to-cell move is charged exactly its grid step, so there it is
+// the geometric arclength); segments charged 0 (the in-cell offset legs, and moves
+// between points that coincide) are passed in no arclength. The sample at 0 is
+// points.front(), the one at `length` points.back().
+// Yaw: the direction of the segment charged > 0 the sample lies on (at a boundary,
+// the one ahead, except at the end: the last one); a sample's segment of zero
+// geometric length takes the nearest non-degenerate segment ahead, then behind.
+// A path with no segment of positive length (from == to) gives yaw 0.
+// Throws std::invalid_argument when step is not finite and > 0, or the path is
+// malformed (no points, or charged.size() != points.size()).
+std::vector<PathSample> sample_path(const DrivenPath& path, double step);
+
 // Drivable distance over an occupancy grid (docs/model.md §6), metres.
 //
 // distance(a, b), for a and b located as below:
@@ -68,6 +120,20 @@ class DrivableDistance {
     std::optional<double> distance(const Eigen::Vector2d& from,
                                    const Eigen::Vector2d& to) const;
     std::optional<double> distance(const GridLocation& from,
+                                   const GridLocation& to) const;
+
+    // The shortest drivable path from `from` to `to` (DrivenPath above), with
+    // length == distance(from, to) exactly; std::nullopt exactly when distance()
+    // gives std::nullopt. The cell path is walked back from free_cell(to) through the
+    // distance field of free_cell(from) (the field distance() reads): at each cell
+    // the next one is the first neighbour, in the order W, E, S, N (column - 1,
+    // column + 1, row - 1, row + 1: edge moves), then SW, SE, NW, NE (diagonal
+    // moves), whose step counts plus the move's step equal the cell's counts. So
+    // the path is deterministic, and path(a, b) is not in general path(b, a)
+    // reversed (the fields differ; the lengths do not).
+    std::optional<DrivenPath> path(const Eigen::Vector2d& from,
+                                   const Eigen::Vector2d& to) const;
+    std::optional<DrivenPath> path(const GridLocation& from,
                                    const GridLocation& to) const;
 
     // Distances from one point to many, with one distance field; element i is

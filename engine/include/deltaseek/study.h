@@ -14,6 +14,7 @@
 #include "deltaseek/greedy_route.h"
 #include "deltaseek/path_statistics.h"
 #include "deltaseek/robot.h"
+#include "deltaseek/route_paths.h"
 #include "deltaseek/scene_bundle.h"
 
 namespace deltaseek {
@@ -63,6 +64,9 @@ struct ChangeOutcome {
 struct ConfigurationResult {
     Configuration configuration = Configuration::kChassis;
     RouteResult route;
+    // The driven path of each station's leg (driven_legs, route_paths.h): legs[i]
+    // ends at station i, legs[i].length == route.stations[i].step.
+    std::vector<DrivenPath> legs;
     std::vector<ChangeOutcome> outcomes;  // scenario order
     int detected = 0;
 };

@@ -130,6 +130,22 @@ struct StoredField {
         }
         return static_cast<const double*>(codes)[cell];
     }
+
+    // The step counts to a cell (row-major index); false when unreachable or
+    // blocked. Only for kPairs8 and kPairs16 (kMetres keeps no counts).
+    bool steps_at(std::size_t cell, Steps& out) const {
+        if (format == Format::kPairs8) {
+            const std::uint16_t v = static_cast<const std::uint16_t*>(codes)[cell];
+            if (v == kNone8) return false;
+            out = Steps{v >> 8, v & 0xFF};
+            return true;
+        }
+        const std::uint32_t v = static_cast<const std::uint32_t*>(codes)[cell];
+        if (v == kNone16) return false;
+        out = Steps{static_cast<std::int32_t>(v >> 16),
+                    static_cast<std::int32_t>(v & 0xFFFF)};
+        return true;
+    }
 };
 
 // Per-thread scratch for field runs, kept so that a run touches no fresh memory.
@@ -179,8 +195,11 @@ void encode_field(const Steps* steps, const PaddedGrid& padded, Code none, Encod
 // rounding error of an integer for any d a grid can hold, so an edge step always
 // moves exactly one bucket on. The result equals the binary-heap Dijkstra's bit for
 // bit (both find the unique shortest step counts; a test compares them).
-StoredField dijkstra(const PaddedGrid& padded, double resolution, FieldArena& arena,
-                     const GridCell& source) {
+// Runs the field into the thread's workspace and returns its step counts (padded
+// layout: reached cells their final counts, unreached ones kUnreached, blocked ones
+// kBlocked); the largest counts reached go to max_edges and max_diagonals.
+const Steps* run_steps(const PaddedGrid& padded, const GridCell& source,
+                       std::int32_t& max_edges_out, std::int32_t& max_diagonals_out) {
     const int width = padded.width;
     Workspace& ws = thread_workspace();
     ws.reserve(padded.size);
@@ -239,9 +258,17 @@ StoredField dijkstra(const PaddedGrid& padded, double resolution, FieldArena& ar
         pending -= bucket.size();
         bucket.clear();
     }
+    max_edges_out = max_edges;
+    max_diagonals_out = max_diagonals;
+    return steps;
+}
 
-    // Reached cells hold their final counts, unreached ones kUnreached and blocked
-    // ones kBlocked.
+StoredField dijkstra(const PaddedGrid& padded, double resolution, FieldArena& arena,
+                     const GridCell& source) {
+    std::int32_t max_edges = 0;
+    std::int32_t max_diagonals = 0;
+    const Steps* const steps = run_steps(padded, source, max_edges, max_diagonals);
+
     StoredField field;
     field.resolution = resolution;
     field.cells = static_cast<std::size_t>(padded.rows) * padded.cols;
@@ -296,6 +323,49 @@ std::optional<double> distance_in_field(const OccupancyGrid& grid,
     const double d = field.at(static_cast<std::size_t>(grid.index(to.free_cell)));
     if (d == kInfinity) return std::nullopt;
     return from.snap + d + to.snap;
+}
+
+// The cells of the shortest path from the field's source to `target`, source
+// first, walked back from `target` (docs/paths.md, "The driven path"). `counts(row,
+// col, out)` gives a cell's step counts (false: outside the grid, blocked or
+// unreachable). At each cell the previous one is the first neighbour, edge moves W,
+// E, S, N then diagonal moves SW, SE, NW, NE, whose counts plus the move's step are
+// the cell's: the shortest step counts are unique (sqrt(2) is irrational), so the
+// Dijkstra predecessor is always such a neighbour and the walk never fails.
+template <typename Counts>
+std::vector<std::pair<GridCell, Steps>> walk_back(const GridCell& target,
+                                                  Counts&& counts) {
+    static constexpr int kMoves[8][2] = {{0, -1},  {0, 1},  {-1, 0}, {1, 0},
+                                         {-1, -1}, {-1, 1}, {1, -1}, {1, 1}};
+    std::vector<std::pair<GridCell, Steps>> cells;
+    GridCell at = target;
+    Steps s{};
+    if (!counts(at.row, at.col, s)) return cells;
+    cells.push_back({at, s});
+    while (s.edges != 0 || s.diagonals != 0) {
+        bool moved = false;
+        for (int m = 0; m < 8 && !moved; ++m) {
+            const bool diagonal = m >= 4;
+            const Steps want{s.edges - (diagonal ? 0 : 1),
+                             s.diagonals - (diagonal ? 1 : 0)};
+            if (want.edges < 0 || want.diagonals < 0) continue;
+            const GridCell next{at.row + kMoves[m][0], at.col + kMoves[m][1]};
+            Steps got{};
+            if (!counts(next.row, next.col, got)) continue;
+            if (got.edges == want.edges && got.diagonals == want.diagonals) {
+                at = next;
+                s = got;
+                moved = true;
+            }
+        }
+        if (!moved) {
+            throw std::logic_error("DrivableDistance::path: no predecessor of cell " +
+                                   cell_text(at));
+        }
+        cells.push_back({at, s});
+    }
+    std::reverse(cells.begin(), cells.end());
+    return cells;
 }
 
 }  // namespace
@@ -444,6 +514,72 @@ std::optional<double> DrivableDistance::distance(const GridLocation& from,
     if (from.cell == to.cell) return (from.xy - to.xy).norm();
     return distance_in_field(
         grid_, *cache_->get(grid_, options_.cache_bytes, from.free_cell), from, to);
+}
+
+std::optional<DrivenPath> DrivableDistance::path(const Eigen::Vector2d& from,
+                                                 const Eigen::Vector2d& to) const {
+    const std::optional<GridLocation> a = locate(from);
+    if (!a) return std::nullopt;
+    const std::optional<GridLocation> b = locate(to);
+    if (!b) return std::nullopt;
+    return path(*a, *b);
+}
+
+std::optional<DrivenPath> DrivableDistance::path(const GridLocation& from,
+                                                 const GridLocation& to) const {
+    DrivenPath out;
+    if (from.cell == to.cell) {
+        out.points = {from.xy, to.xy};
+        out.length = (from.xy - to.xy).norm();
+        out.charged = {0.0, out.length};
+        return out;
+    }
+    const std::shared_ptr<const StoredField> field =
+        cache_->get(grid_, options_.cache_bytes, from.free_cell);
+    const std::optional<double> length = distance_in_field(grid_, *field, from, to);
+    if (!length) return std::nullopt;
+
+    const int rows = grid_.rows();
+    const int cols = grid_.cols();
+    std::vector<std::pair<GridCell, Steps>> cells;
+    if (field->format != StoredField::Format::kMetres) {
+        cells = walk_back(to.free_cell, [&](int row, int col, Steps& s) {
+            if (row < 0 || row >= rows || col < 0 || col >= cols) return false;
+            return field->steps_at(static_cast<std::size_t>(row) * cols + col, s);
+        });
+    } else {
+        // Fields this long keep no step counts: run the counts again (not cached).
+        std::int32_t max_edges = 0;
+        std::int32_t max_diagonals = 0;
+        const Steps* steps =
+            run_steps(cache_->padded, from.free_cell, max_edges, max_diagonals);
+        const int width = cache_->padded.width;
+        cells = walk_back(to.free_cell, [&](int row, int col, Steps& s) {
+            if (row < 0 || row >= rows || col < 0 || col >= cols) return false;
+            const Steps v = steps[static_cast<std::size_t>(row + 1) * width + col + 1];
+            if (v.edges < 0 || v.edges >= kUnreached) return false;
+            s = v;
+            return true;
+        });
+    }
+
+    const double resolution = grid_.resolution();
+    out.points.reserve(cells.size() + 2);
+    out.charged.reserve(cells.size() + 2);
+    out.points.push_back(from.xy);
+    out.charged.push_back(0.0);
+    for (const auto& [cell, s] : cells) {
+        out.points.push_back(grid_.cell_centre(cell));
+        out.charged.push_back(from.snap + steps_metres(resolution, s.edges, s.diagonals));
+    }
+    out.points.push_back(to.xy);
+    out.charged.push_back(*length);
+    out.length = *length;
+    for (const GridLocation* p : {&from, &to}) {
+        if (!p->snapped())
+            out.unpaid_offsets += (p->xy - grid_.cell_centre(p->cell)).norm();
+    }
+    return out;
 }
 
 std::vector<std::optional<double>> DrivableDistance::distances_from(

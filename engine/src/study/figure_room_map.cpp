@@ -155,10 +155,9 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
         "dashed where a nominal box was vacated. Dots: the " +
         std::to_string(result.candidates.positions.size()) +
         " candidate base positions. Lines: each configuration's route from the start "
-        "through "
-        "its stations' base positions, as straight segments (the robot drives the "
-        "drivable "
-        "path between them). Numbers: the route's stops in visiting order; a "
+        "through its stations' base positions along the driven path (the shortest "
+        "drivable path over the occupancy grid's cell centres, whose length the route "
+        "charged). Numbers: the route's stops in visiting order; a "
         "stop is "
         "a run of stations at one base position (other headings or arm postures), listed "
         "with its stations in study.md.";
@@ -379,7 +378,17 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
         const double nudge = (static_cast<double>(k) - 0.5 * (n_routes - 1)) * 3.5;
         const Point offset(nudge, nudge);
         doc.begin_group(name + " route");
+        // The route as driven: the legs' polylines (route_paths.h) when the result
+        // has them, else straight segments between the base positions (a result
+        // made without legs).
+        const bool driven = r.legs.size() == r.route.stations.size();
         std::vector<Point> line{to_px(result.start) + offset};
+        if (driven) {
+            for (const DrivenPath& leg : r.legs) {
+                for (std::size_t i = 1; i < leg.points.size(); ++i)
+                    line.push_back(to_px(leg.points[i]) + offset);
+            }
+        }
         // A stop: consecutive stations at one base position (other headings or arm
         // postures), numbered in visiting order; a position visited again gets both.
         std::vector<Point> stops;  // distinct base positions, first-visit order
@@ -396,7 +405,7 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
             if (previous && (*previous - xy).norm() <= 1e-9) continue;
             previous = xy;
             ++stop_count;
-            line.push_back(to_px(xy) + offset);
+            if (!driven) line.push_back(to_px(xy) + offset);
             std::size_t at = 0;
             while (at < stops.size() && (stops[at] - xy).norm() > 1e-9) ++at;
             if (at == stops.size()) {

@@ -162,6 +162,7 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
     json configurations = json::object();
     json routes = json::object();
     json budget_used = json::object();
+    json driven_path = json::object();
     for (const ConfigurationResult& r : study.configurations) {
         json outcomes = json::array();
         for (const ChangeOutcome& o : r.outcomes) {
@@ -189,6 +190,16 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
                  {"cumulative_m", rounded(s.cumulative, 3)}});
         }
         routes[to_string(r.configuration)] = std::move(stations);
+        json legs = json::array();
+        for (std::size_t i = 0; i < r.legs.size(); ++i) {
+            json points = json::array();
+            for (const Eigen::Vector2d& p : r.legs[i].points)
+                points.push_back(rounded(p));
+            legs.push_back({{"station", i},
+                            {"length_m", rounded(r.legs[i].length, 3)},
+                            {"points", std::move(points)}});
+        }
+        driven_path[to_string(r.configuration)] = std::move(legs);
         budget_used[to_string(r.configuration)] = rounded(r.route.budget_used, 3);
     }
     doc["configurations"] = std::move(configurations);
@@ -210,6 +221,7 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
     doc["envelope"] = envelope_entry(study.envelope);
     doc["routes"] = std::move(routes);
     doc["budget_used_m"] = std::move(budget_used);
+    doc["driven_path"] = std::move(driven_path);
     return document(provenance, doc);
 }
 

@@ -171,9 +171,10 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
     const VisibilityEngine actual(bundle.actual, options.visibility);
     const auto counted = [&options](const std::string& stage) {
         return options.work_progress
-                   ? [&options, stage](std::int64_t done, std::int64_t total) {
-                         options.work_progress(stage, done, total);
-                     }
+                   ? [&options, stage](
+                         std::int64_t done,
+                         std::int64_t
+                             total) { options.work_progress(stage, done, total); }
                    : std::function<void(std::int64_t, std::int64_t)>{};
     };
     study.chassis_capability =
@@ -212,8 +213,11 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
         say(options, std::string("route ") + to_string(configuration) + ": " +
                          std::to_string(route.stations.size()) + " stations, " +
                          std::to_string(route.budget_used) + " m");
+        std::vector<DrivenPath> legs =
+            driven_legs(route, viewpoint_xy, study.start, distance);
         study.configurations.push_back(
             score_route(configuration, std::move(route), bundle, study, wrist_column));
+        study.configurations.back().legs = std::move(legs);
     }
 
     const ConfigurationResult* chassis = nullptr;
