@@ -76,7 +76,10 @@ TEST(StudyDrivenPath, StudyJsonGivesEveryLegsPolyline) {
             EXPECT_EQ(last[0], stations[i]["base"][0]) << name << " " << i;
             EXPECT_EQ(last[1], stations[i]["base"][1]) << name << " " << i;
         }
-        EXPECT_GT(legs[0]["points"].size(), 2u) << name;  // not a straight segment
+        std::size_t most = 0;  // not straight segments: legs through cell centres
+        for (const nlohmann::json& leg : legs)
+            most = std::max(most, leg["points"].size());
+        EXPECT_GT(most, 10u) << name;
     }
 }
 
