@@ -1,4 +1,5 @@
-// Drivable distance on Hall B (docs/model.md §6) and the greedy route (§7).
+// Drivable distance on Hall B (docs/model.md §6), the driven path (docs/paths.md) and
+// the greedy route (§7).
 //   path_bench --benchmark_filter=HallB
 //   path_bench --benchmark_repetitions=5
 //
@@ -362,6 +363,91 @@ BENCHMARK_DEFINE_F(HallB, GreedyRoute20kViewpoints)(benchmark::State& state) {
 }
 BENCHMARK_REGISTER_F(HallB, GreedyRoute20kViewpoints)->Unit(benchmark::kMillisecond);
 
+// ---- Driven paths: path() against distance() over the same 1,770 pairs ---------------
+
+// All pairs i < j of the 60 positions; `each` gets (from, to).
+template <typename Each>
+void for_all_pairs(const std::vector<Eigen::Vector2d>& positions, Each&& each) {
+    for (std::size_t i = 0; i + 1 < positions.size(); ++i) {
+        for (std::size_t j = i + 1; j < positions.size(); ++j)
+            each(positions[i], positions[j]);
+    }
+}
+
+// Warm: the 59 fields are cached before timing, so this is the look-up (distance) or
+// the look-up plus the walk back and the polyline (path) alone. Cold: the cache is
+// cleared each iteration, so both include the 59 field runs.
+BENCHMARK_DEFINE_F(HallB, PairsDistance)(benchmark::State& state) {
+    const bool cold = state.range(0) != 0;
+    for_all_pairs(positions_,
+                  [&](const auto& a, const auto& b) { distance_->distance(a, b); });
+    int pairs = 0;
+    for (auto _ : state) {
+        if (cold) distance_->clear_cache();
+        pairs = 0;
+        double sum = 0.0;
+        for_all_pairs(positions_, [&](const auto& a, const auto& b) {
+            sum += *distance_->distance(a, b);
+            ++pairs;
+        });
+        benchmark::DoNotOptimize(sum);
+    }
+    state.SetItemsProcessed(state.iterations() * pairs);
+}
+BENCHMARK_REGISTER_F(HallB, PairsDistance)
+    ->ArgName("cold")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+
+BENCHMARK_DEFINE_F(HallB, PairsPath)(benchmark::State& state) {
+    const bool cold = state.range(0) != 0;
+    for_all_pairs(positions_,
+                  [&](const auto& a, const auto& b) { distance_->distance(a, b); });
+    int pairs = 0;
+    std::size_t points = 0;
+    for (auto _ : state) {
+        if (cold) distance_->clear_cache();
+        pairs = 0;
+        points = 0;
+        double sum = 0.0;
+        for_all_pairs(positions_, [&](const auto& a, const auto& b) {
+            const std::optional<DrivenPath> p = distance_->path(a, b);
+            if (p->length != *distance_->distance(a, b)) {
+                state.SkipWithError("path length differs from distance()");
+            }
+            sum += p->length;
+            points += p->points.size();
+            ++pairs;
+        });
+        benchmark::DoNotOptimize(sum);
+    }
+    state.counters["points"] = static_cast<double>(points);
+    state.SetItemsProcessed(state.iterations() * pairs);
+}
+BENCHMARK_REGISTER_F(HallB, PairsPath)
+    ->ArgName("cold")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
+
+// path() plus sample_path at 0.06 m (a grid cell), warm cache.
+BENCHMARK_DEFINE_F(HallB, PairsPathSampled)(benchmark::State& state) {
+    for_all_pairs(positions_,
+                  [&](const auto& a, const auto& b) { distance_->distance(a, b); });
+    std::size_t samples = 0;
+    for (auto _ : state) {
+        samples = 0;
+        for_all_pairs(positions_, [&](const auto& a, const auto& b) {
+            samples += sample_path(*distance_->path(a, b), 0.06).size();
+        });
+        benchmark::DoNotOptimize(samples);
+    }
+    state.counters["samples"] = static_cast<double>(samples);
+    state.SetItemsProcessed(state.iterations() * 1770);
+}
+BENCHMARK_REGISTER_F(HallB, PairsPathSampled)->Unit(benchmark::kMillisecond);
+
 // ---- Ratios against the baseline, same run -------------------------------------------
 
 // The console output, then for each benchmark with a baseline: its median wall time
@@ -399,6 +485,20 @@ class RatioReporter : public benchmark::ConsoleReporter {
             {"HallB/BaselinePathStatistics",
              "HallB/PathStatisticsNewDistance/threads:2/process_time/real_time"},
         };
+        static const std::pair<const char*, const char*> kPathPairs[] = {
+            {"HallB/PairsDistance/cold:0", "HallB/PairsPath/cold:0"},
+            {"HallB/PairsDistance/cold:1", "HallB/PairsPath/cold:1"},
+            {"HallB/PairsDistance/cold:0", "HallB/PairsPathSampled"},
+        };
+        std::printf("\n%-66s %12s %12s %8s\n", "driven path (wall, median)", "path ms",
+                    "distance ms", "cost");
+        for (const auto& [reference, candidate] : kPathPairs) {
+            const std::optional<double> tr = median_seconds(reference);
+            const std::optional<double> tc = median_seconds(candidate);
+            if (!tr || !tc) continue;
+            std::printf("%-66s %12.3f %12.3f %7.1fx\n", candidate, 1e3 * *tc, 1e3 * *tr,
+                        *tc / *tr);
+        }
         std::printf("\n%-66s %12s %12s %8s\n", "benchmark (wall, median)", "new ms",
                     "baseline ms", "speed-up");
         for (const auto& [baseline, candidate] : kPairs) {
