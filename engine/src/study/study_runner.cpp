@@ -186,8 +186,11 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
         say(options, std::string("route ") + to_string(configuration) + ": " +
                          std::to_string(route.stations.size()) + " stations, " +
                          std::to_string(route.budget_used) + " m");
+        std::vector<DrivenPath> legs =
+            driven_legs(route, viewpoint_xy, study.start, distance);
         study.configurations.push_back(
             score_route(configuration, std::move(route), bundle, study));
+        study.configurations.back().legs = std::move(legs);
     }
 
     const ConfigurationResult* chassis = nullptr;
