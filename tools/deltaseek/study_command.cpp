@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <numbers>
 #include <string>
 
 #include "command_registry.h"
@@ -25,6 +26,9 @@ struct StudyCommandOptions {
     int threads = 0;
     std::string backend = "embree";
     std::string camera = "paper";
+    std::string sensing = "stations";
+    double sample_step = 0.06;
+    double turn_step_deg = 5.0;
     bool quiet = false;
 };
 
@@ -52,12 +56,20 @@ void run(const StudyCommandOptions& options) {
     study_options.visibility.backend = backend_named(options.backend);
     study_options.visibility.threads = thread_count(options.threads);
     study_options.camera = camera_preset(inputs.robot, options.camera);
+    if (options.sensing == "continuous") {
+        study_options.sensing = Sensing::kContinuous;
+        study_options.continuous.sample_step = options.sample_step;
+        study_options.continuous.turn_step =
+            options.turn_step_deg * std::numbers::pi / 180.0;
+    }
     // Stages without a count give the share of the stages before this one, name this
     // one and the time so far; the long stages (sweeps, distance fields) count their
     // work and estimate the time left.
     ProgressLine progress(progress_wanted(options.quiet, stderr_is_terminal()));
     if (progress.enabled()) {
-        const int stages = 4 + static_cast<int>(study_options.configurations.size());
+        const int routes = static_cast<int>(study_options.configurations.size());
+        const int stages =
+            4 + routes * (study_options.sensing == Sensing::kContinuous ? 2 : 1);
         study_options.progress = [&progress, begin, stages,
                                   stage = 0](const std::string& line) mutable {
             stage = std::min(stage + 1, stages);
@@ -84,6 +96,12 @@ void run(const StudyCommandOptions& options) {
     const Eigen::Vector2d& start = study_options.candidates.start_hint;
     source.add_option("start", std::vector<double>{start.x(), start.y()});
     source.add_option("camera", options.camera);
+    // Only when continuous, so that a stations-only study's output stays as it was.
+    if (study_options.sensing == Sensing::kContinuous) {
+        source.add_option("sensing", options.sensing);
+        source.add_option("sample_step", options.sample_step);
+        source.add_option("turn_step_deg", options.turn_step_deg);
+    }
 
     if (!options.out_dir.empty()) {
         const FileSet files = study_files(source, study, inputs.scene, inputs.robot);
@@ -113,9 +131,11 @@ void setup(CLI::App& app) {
     add_scene_options(*command, options->scene);
     add_candidate_options(*command, options->scene);
     add_output_options(*command, options->scene);
-    command->add_option("--out", options->out_dir,
-                        "Write study.json, study.csv, study.md, index.html and the SVG "
-                        "figures to folder DIR (created; replaced as a whole)");
+    command->add_option(
+        "--out", options->out_dir,
+        "Write study.json, study.csv, study.md, index.html and the SVG "
+        "figures to folder DIR (created when missing; its other files are "
+        "left alone)");
     command
         ->add_option("--config", options->config,
                      "Route configurations: all, chassis, wrist or both")
@@ -131,6 +151,26 @@ void setup(CLI::App& app) {
                      "candidate position")
         ->expected(2)
         ->check(finite_in_range(-kCoordinateLimit, kCoordinateLimit));
+    command
+        ->add_option("--sensing", options->sensing,
+                     "Where routes sense: at their stations (the paper's model), or "
+                     "continuous: also along the driven path between stations and while "
+                     "turning in place at each (the planner still plans on stations; "
+                     "docs/model.md section 9)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"stations", "continuous"}));
+    command
+        ->add_option("--sample-step", options->sample_step,
+                     "Continuous sensing: metres of driven path between samples, above 0 "
+                     "and at most 1 (0.06 is one occupancy-grid cell)")
+        ->capture_default_str()
+        ->check(positive_in_range(1e-3, 1.0));
+    command
+        ->add_option("--turn-step-deg", options->turn_step_deg,
+                     "Continuous sensing: degrees between samples while turning in place "
+                     "at a station, above 0 and at most 180")
+        ->capture_default_str()
+        ->check(positive_in_range(0.01, 180.0));
     add_threads_option(*command, options->threads);
     add_backend_option(*command, options->backend);
     add_camera_option(*command, options->camera);

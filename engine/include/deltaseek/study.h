@@ -24,9 +24,22 @@ namespace deltaseek {
 enum class Configuration { kChassis, kWrist, kBoth };
 const char* to_string(Configuration configuration);
 
+// Where a route senses: at its stations only (the paper's model), or also along the
+// driven path between them and while turning in place at each station
+// (docs/model.md §9, continuous sensing).
+enum class Sensing { kStations, kContinuous };
+const char* to_string(Sensing sensing);
+
+struct ContinuousSensingOptions {
+    double sample_step = 0.06;  // metres of driven path between samples, (0, 1]
+    double turn_step = 5.0 * 3.14159265358979323846 / 180.0;  // radians, (0, pi]
+};
+
 struct StudyOptions {
-    CandidateOptions candidates;  // grid, yaws, room, start hint, inflation
-    RouteOptions route;           // budget etc.
+    Sensing sensing = Sensing::kStations;
+    ContinuousSensingOptions continuous;  // read when sensing is kContinuous
+    CandidateOptions candidates;          // grid, yaws, room, start hint, inflation
+    RouteOptions route;                   // budget etc.
     std::vector<Configuration> configurations{
         Configuration::kChassis, Configuration::kWrist, Configuration::kBoth};
     VisibilityOptions visibility;
@@ -64,6 +77,12 @@ struct ConfigurationResult {
     std::vector<DrivenPath> legs;
     std::vector<ChangeOutcome> outcomes;  // scenario order
     int detected = 0;
+    // Sensing along the route (Sensing::kContinuous; empty otherwise): every change as
+    // the samples saw it, scenario order. `station` is the last station reached at the
+    // observing sample, `distance` the driven metres from the first station there.
+    std::vector<ChangeOutcome> continuous_outcomes;
+    int continuous_detected = 0;
+    int continuous_samples = 0;  // base poses sensed, stations and turns included
 };
 
 struct StudyResult {
@@ -71,6 +90,8 @@ struct StudyResult {
     PoseSet poses;  // candidates, viewpoints (base pose x posture), sensor poses
     Eigen::Vector2d start = Eigen::Vector2d::Zero();
     double budget = 0.0;  // route budget, metres
+    Sensing sensing = Sensing::kStations;
+    ContinuousSensingOptions continuous;  // as run, when sensing is kContinuous
     std::vector<ConfigurationResult> configurations;
     Capability chassis_capability;  // exhaustive, distinct poses
     Capability wrist_capability;

@@ -1,9 +1,12 @@
+#include <algorithm>
 #include <cstdio>
 #include <map>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "deltaseek/reports.h"
+#include "study/sensing_comparison.h"
 
 namespace deltaseek {
 namespace {
@@ -33,6 +36,57 @@ std::size_t pose_total(const StudyResult& study, Configuration configuration) {
     if (configuration != Configuration::kChassis)
         total += study.wrist_capability.poses.size();
     return total;
+}
+
+// Continuous sensing beside the stations-only result, per configuration, and the
+// paper's statement checked against it. Empty for a stations-only study.
+std::string continuous_summary(const StudyResult& study, const SceneBundle& bundle) {
+    const std::vector<SensingComparison> comparisons = compare_sensing(study);
+    if (comparisons.empty()) return {};
+    std::string text = format(
+        "\ncontinuous sensing (every %.3g m of driven path, turns in steps of %.3g deg; "
+        "the same routes):\n",
+        study.continuous.sample_step,
+        study.continuous.turn_step * 180.0 / std::numbers::pi);
+    for (const SensingComparison& c : comparisons) {
+        std::string line =
+            format("  %-7s observes %d of %zu (stations %d; %d samples); by class:",
+                   to_string(c.configuration), c.continuous,
+                   bundle.scenario.changes.size(), c.stations, c.samples);
+        for (const ClassComparison& k : c.classes) {
+            line += format(" %s %d/%d (%+d)", k.name.c_str(), k.continuous, k.changes,
+                           k.continuous - k.stations);
+        }
+        text += line + "\n";
+        const ConfigurationResult& r =
+            *std::find_if(study.configurations.begin(), study.configurations.end(),
+                          [&](const ConfigurationResult& x) {
+                              return x.configuration == c.configuration;
+                          });
+        for (const int i : c.recovered) {
+            const ChangeOutcome& o = r.continuous_outcomes[i];
+            text += format("    recovered %s (%s) at %.2f m by the %s camera\n",
+                           o.change_id.c_str(),
+                           o.observability_class.empty() ? "unclassified"
+                                                         : o.observability_class.c_str(),
+                           *o.distance, to_string(*o.resolved_by));
+        }
+        for (const int i : c.earlier) {
+            text += format("    %s seen earlier: %.2f m instead of %.2f m\n",
+                           r.continuous_outcomes[i].change_id.c_str(),
+                           *r.continuous_outcomes[i].distance, *r.outcomes[i].distance);
+        }
+    }
+    std::string verdict;
+    for (const SensingComparison& c : comparisons) {
+        verdict += format("%s%s %s (incidence %+d, height %+d)",
+                          verdict.empty() ? "" : "; ", to_string(c.configuration),
+                          c.paper_claim_holds() ? "holds" : "does not hold",
+                          c.gained("incidence"), c.gained("height"));
+    }
+    return text +
+           "  the paper's \"recovers one incidence-class change, height unchanged\": " +
+           verdict + "\n";
 }
 
 }  // namespace
@@ -86,6 +140,7 @@ std::string study_summary(const StudyResult& study, const SceneBundle& bundle) {
             }
         }
     }
+    text += continuous_summary(study, bundle);
     std::string seen;
     for (std::size_t i = 0; i < bundle.scenario.changes.size(); ++i) {
         if (study.chassis_capability.admissible_counts[i] > 0) {

@@ -5,6 +5,7 @@
 #include "deltaseek/drivable_distance.h"
 #include "deltaseek/occupancy_grid.h"
 #include "deltaseek/study.h"
+#include "study/continuous_sensing.h"
 
 namespace deltaseek {
 namespace {
@@ -112,6 +113,10 @@ ConfigurationResult score_route(Configuration configuration, RouteResult route,
 
 }  // namespace
 
+const char* to_string(Sensing sensing) {
+    return sensing == Sensing::kContinuous ? "continuous" : "stations";
+}
+
 const char* to_string(Configuration configuration) {
     switch (configuration) {
         case Configuration::kChassis:
@@ -141,6 +146,8 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
     }
     study.start = candidates.start();
     study.budget = options.route.budget;
+    study.sensing = options.sensing;
+    study.continuous = options.continuous;
 
     say(options, "capability sweep: " + std::to_string(study.poses.chassis.size()) +
                      " chassis and " + std::to_string(study.poses.wrist.size()) +
@@ -160,6 +167,10 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
     study.wrist_capability =
         sweep_capability(bundle, study.poses.wrist, Sensor::kWrist, actual,
                          options.camera, counted("capability sweep, wrist poses"));
+
+    const std::vector<ChangeEvidence> evidence = options.sensing == Sensing::kContinuous
+                                                     ? change_evidence(bundle, actual)
+                                                     : std::vector<ChangeEvidence>{};
 
     say(options, "occupancy grid and drivable distances");
     OccupancyGridOptions grid_options;
@@ -191,6 +202,12 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
         study.configurations.push_back(
             score_route(configuration, std::move(route), bundle, study));
         study.configurations.back().legs = std::move(legs);
+        if (options.sensing == Sensing::kContinuous) {
+            say(options, std::string("continuous sensing along the ") +
+                             to_string(configuration) + " route");
+            sense_continuously(study.configurations.back(), study, bundle, robot,
+                               evidence, actual, options);
+        }
     }
 
     const ConfigurationResult* chassis = nullptr;
