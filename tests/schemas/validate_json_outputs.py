@@ -59,6 +59,7 @@ def main():
         ("sweep.schema.json", ["sweep", "--json", "--sensor", "chassis"]),
         ("paths.schema.json", ["paths", "--json"]),
         ("study.schema.json", ["study", "--json", "--quiet"]),
+        ("study.schema.json", ["study", "--json", "--quiet", "--sensing", "continuous"]),
     ]
     for name, args in cases:
         check(store, name, run(binary, args), "deltaseek " + " ".join(args))

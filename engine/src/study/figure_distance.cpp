@@ -43,9 +43,13 @@ Figure distance_figure(const StudyResult& result, const SceneBundle& bundle,
     const std::vector<Change>& changes = bundle.scenario.changes;
     const std::size_t bars = std::max<std::size_t>(result.configurations.size(), 1);
 
+    const bool continuous = result.sensing == Sensing::kContinuous;
     double max_distance = 0.0;
     for (const ConfigurationResult& r : result.configurations) {
         for (const ChangeOutcome& o : r.outcomes) {
+            if (o.distance) max_distance = std::max(max_distance, *o.distance);
+        }
+        for (const ChangeOutcome& o : r.continuous_outcomes) {
             if (o.distance) max_distance = std::max(max_distance, *o.distance);
         }
     }
@@ -84,6 +88,12 @@ Figure distance_figure(const StudyResult& result, const SceneBundle& bundle,
         caption += " Dashed lines: medians over the " + std::to_string(both) +
                    " changes both the chassis and the wrist routes observe.";
     }
+    if (continuous) {
+        caption += " Diamonds: the same route sensed continuously (every " +
+                   svg::number(result.continuous.sample_step, 2) +
+                   " m of driven path and while turning at stations), at the distance of "
+                   "the first sample that observes the change; never beyond its bar.";
+    }
     const std::vector<std::string> caption_lines = svg::caption_lines(caption, kWidth);
     const double caption_top = axis_bottom + 56.0;
     const double height = svg::height_with_caption(caption_top, caption_lines.size());
@@ -101,6 +111,20 @@ Figure distance_figure(const StudyResult& result, const SceneBundle& bundle,
                                   " of " + std::to_string(r.outcomes.size()) +
                                   " observed)";
         lx = svg::legend_row_entry(doc, lx, svg::configuration_colour(name), label, 20.0);
+    }
+
+    if (continuous) {
+        svg::Style diamond;
+        diamond.fill = "#ffffff";
+        diamond.stroke = "#333333";
+        diamond.stroke_width = 1.4;
+        const double cy = 67.5;  // the legend row (svg::legend_row_entry)
+        const std::vector<svg::Point> shape{
+            {lx + 5.0, cy - 5.0}, {lx + 10.0, cy}, {lx + 5.0, cy + 5.0}, {lx, cy}};
+        doc.polygon(shape, diamond);
+        svg::TextStyle text;
+        text.size = 11.0;
+        doc.text(lx + 14.0, 72.0, "continuous sensing", text);
     }
 
     svg::value_axis(doc, x_ticks, kLeft, kPlotWidth, kTop, axis_bottom,
@@ -158,6 +182,22 @@ Figure distance_figure(const StudyResult& result, const SceneBundle& bundle,
                 value.halo = 3.0;  // legible across the median lines
                 if (c >= static_cast<int>(r.outcomes.size())) continue;
                 const ChangeOutcome& o = r.outcomes[c];
+                // Continuous sensing's first observation, a diamond on the bar's row.
+                const ChangeOutcome* along =
+                    continuous && c < static_cast<int>(r.continuous_outcomes.size()) &&
+                            r.continuous_outcomes[c].distance
+                        ? &r.continuous_outcomes[c]
+                        : nullptr;
+                if (along != nullptr) {
+                    svg::Style diamond;
+                    diamond.fill = "#ffffff";
+                    diamond.stroke = colour;
+                    diamond.stroke_width = 1.6;
+                    const double dx = px(*along->distance), dy = top + kBar / 2.0;
+                    const std::vector<svg::Point> shape{
+                        {dx, dy - 5.5}, {dx + 5.5, dy}, {dx, dy + 5.5}, {dx - 5.5, dy}};
+                    doc.polygon(shape, diamond);
+                }
                 if (!o.detected || !o.distance) {
                     svg::Style cross;
                     cross.stroke = colour;
@@ -167,11 +207,16 @@ Figure distance_figure(const StudyResult& result, const SceneBundle& bundle,
                     doc.line(cx - 4.5, cy + 4.5, cx + 4.5, cy - 4.5, cross);
                     value.italic = true;
                     value.fill = o.miss == "capability" ? "#b00000" : "#444444";
-                    doc.text(kLeft + 18.0, top + kBar - 2.0,
-                             std::string(to_string(r.configuration)) + ": missed (" +
-                                 (o.miss.empty() ? std::string("not observed") : o.miss) +
-                                 ")",
-                             value);
+                    std::string text =
+                        std::string(to_string(r.configuration)) + ": missed (" +
+                        (o.miss.empty() ? std::string("not observed") : o.miss) + ")";
+                    if (along != nullptr) {
+                        text += "; continuous: " + metres(*along->distance);
+                    }
+                    doc.text(
+                        std::max(kLeft + 18.0,
+                                 along != nullptr ? px(*along->distance) + 10.0 : 0.0),
+                        top + kBar - 2.0, text, value);
                     continue;
                 }
                 svg::Style bar;

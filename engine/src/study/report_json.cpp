@@ -1,6 +1,7 @@
 #include "deltaseek/reports.h"
 
 #include <algorithm>
+#include <numbers>
 #include <variant>
 
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 #include "deltaseek/build_info.h"
 #include "deltaseek/pose.h"
 #include "study/json_numbers.h"
+#include "study/sensing_comparison.h"
 
 namespace deltaseek {
 
@@ -149,6 +151,24 @@ std::string document(const Provenance& provenance, const json& body) {
     return doc.dump(2) + "\n";
 }
 
+// One entry per change, scenario order: how a route (at its stations, or sensing
+// continuously) observed it.
+json outcome_entries(const std::vector<ChangeOutcome>& outcomes) {
+    json entries = json::array();
+    for (const ChangeOutcome& o : outcomes) {
+        entries.push_back({{"deviation", o.change_id},
+                           {"class", o.observability_class},
+                           {"type", to_string(o.type)},
+                           {"detected", o.detected},
+                           {"distance_m", optional_number(o.distance, 3)},
+                           {"resolved_by", o.resolved_by ? json(to_string(*o.resolved_by))
+                                                         : json(nullptr)},
+                           {"best_visible_fraction", rounded(o.best_visibility, 4)},
+                           {"miss", o.miss.empty() ? json(nullptr) : json(o.miss)}});
+    }
+    return entries;
+}
+
 }  // namespace
 
 std::string paths_json(const Provenance& provenance, const PathStatistics& paths) {
@@ -163,21 +183,9 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
     json routes = json::object();
     json budget_used = json::object();
     json driven_path = json::object();
+    json continuous = json::object();
     for (const ConfigurationResult& r : study.configurations) {
-        json outcomes = json::array();
-        for (const ChangeOutcome& o : r.outcomes) {
-            outcomes.push_back(
-                {{"deviation", o.change_id},
-                 {"class", o.observability_class},
-                 {"type", to_string(o.type)},
-                 {"detected", o.detected},
-                 {"distance_m", optional_number(o.distance, 3)},
-                 {"resolved_by",
-                  o.resolved_by ? json(to_string(*o.resolved_by)) : json(nullptr)},
-                 {"best_visible_fraction", rounded(o.best_visibility, 4)},
-                 {"miss", o.miss.empty() ? json(nullptr) : json(o.miss)}});
-        }
-        configurations[to_string(r.configuration)] = std::move(outcomes);
+        configurations[to_string(r.configuration)] = outcome_entries(r.outcomes);
         json stations = json::array();
         for (const RouteStation& s : r.route.stations) {
             const Viewpoint& v = study.poses.viewpoints[s.viewpoint];
@@ -203,6 +211,39 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
         budget_used[to_string(r.configuration)] = rounded(r.route.budget_used, 3);
     }
     doc["configurations"] = std::move(configurations);
+    // Only for a continuous study, so a stations-only study.json stays as it was.
+    const std::vector<SensingComparison> comparisons = compare_sensing(study);
+    if (!comparisons.empty()) {
+        json entries = json::object();
+        for (const SensingComparison& c : comparisons) {
+            const ConfigurationResult& r =
+                *std::find_if(study.configurations.begin(), study.configurations.end(),
+                              [&](const ConfigurationResult& x) {
+                                  return x.configuration == c.configuration;
+                              });
+            json classes = json::object();
+            for (const ClassComparison& k : c.classes) {
+                classes[k.name] = {{"changes", k.changes},
+                                   {"stations", k.stations},
+                                   {"continuous", k.continuous}};
+            }
+            json recovered = json::array();
+            for (const int i : c.recovered) recovered.push_back(r.outcomes[i].change_id);
+            entries[to_string(c.configuration)] = {
+                {"samples", c.samples},
+                {"detected", c.continuous},
+                {"stations_detected", c.stations},
+                {"by_class", std::move(classes)},
+                {"recovered", std::move(recovered)},
+                {"paper_statement", c.verdict()},
+                {"outcomes", outcome_entries(r.continuous_outcomes)}};
+        }
+        doc["continuous_sensing"] = {
+            {"sample_step_m", study.continuous.sample_step},
+            {"turn_step_deg",
+             rounded(study.continuous.turn_step * 180.0 / std::numbers::pi, 6)},
+            {"configurations", std::move(entries)}};
+    }
     doc["pose_counts"] = {
         {"chassis", capability_entry(study.chassis_capability, bundle.scenario)},
         {"wrist", capability_entry(study.wrist_capability, bundle.scenario)}};

@@ -1,10 +1,12 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <numbers>
 #include <string>
 #include <vector>
 
 #include "deltaseek/study_report.h"
+#include "study/sensing_comparison.h"
 #include "text_cells.h"
 
 namespace deltaseek {
@@ -19,6 +21,10 @@ std::string metres(const std::optional<double>& value, int digits = 2) {
 // Ids and names may hold Markdown punctuation (IFC GlobalIds hold '_' and '$'):
 // backslash-escape what would start emphasis, code, links, HTML or a table cell. An
 // underscore inside a word never emphasises, so "hall_b" stays as it is.
+std::string signed_count(int value) {
+    return (value > 0 ? "+" : "") + std::to_string(value);
+}
+
 std::string md(const std::string& text) {
     const auto is_word = [&](std::size_t i) {
         return i < text.size() && std::isalnum(static_cast<unsigned char>(text[i])) != 0;
@@ -448,6 +454,48 @@ void routes_section(std::string& out, const StudyResult& result, const Robot& ro
 
 }  // namespace
 
+// Continuous sensing beside the stations-only result, per configuration; nothing for
+// a stations-only study (its study.md stays as it was).
+void continuous_section(std::string& out, const StudyResult& result) {
+    const std::vector<SensingComparison> comparisons = compare_sensing(result);
+    if (comparisons.empty()) return;
+    out += "## Continuous sensing\n\n";
+    out += "The same routes, sensed every " + fixed(result.continuous.sample_step, 2) +
+           " m along the driven path (heading along the direction of travel, the wrist "
+           "in the previous station's posture) and every " +
+           fixed(result.continuous.turn_step * 180.0 / std::numbers::pi, 1) +
+           "° while turning in place at each station; distances from the first "
+           "station. The paper states that continuous sensing recovers one "
+           "incidence-class change and leaves the height result unchanged.\n\n";
+    out +=
+        "| configuration | samples | stations | continuous | incidence | height | the "
+        "paper's statement |\n|---|---|---|---|---|---|---|\n";
+    for (const SensingComparison& c : comparisons) {
+        out += "| " + std::string(to_string(c.configuration)) + " | " +
+               std::to_string(c.samples) + " | " + std::to_string(c.stations) + " | " +
+               std::to_string(c.continuous) + " | " +
+               signed_count(c.gained("incidence")) + " | " +
+               signed_count(c.gained("height")) + " | " + c.verdict() + " |\n";
+    }
+    out +=
+        "\n| configuration | change | class | stations (m) | continuous (m) |\n"
+        "|---|---|---|---|---|\n";
+    for (const SensingComparison& c : comparisons) {
+        const ConfigurationResult* r = find_configuration(result, c.configuration);
+        for (std::size_t i = 0; i < r->outcomes.size(); ++i) {
+            const ChangeOutcome& at = r->outcomes[i];
+            const ChangeOutcome& along = r->continuous_outcomes[i];
+            if (!at.detected && !along.detected) continue;
+            out += "| " + std::string(to_string(c.configuration)) + " | " +
+                   md(at.change_id) + " | " + class_name(at.observability_class) + " | " +
+                   (at.detected ? metres(at.distance) : std::string("missed")) + " | " +
+                   metres(along.distance) +
+                   (at.detected ? std::string() : std::string(" (recovered)")) + " |\n";
+        }
+    }
+    out += "\n";
+}
+
 std::string study_markdown(const StudyResult& result, const SceneBundle& bundle,
                            const Robot& robot) {
     std::string out;
@@ -479,6 +527,7 @@ std::string study_markdown(const StudyResult& result, const SceneBundle& bundle,
         }
     };
     results_section(out, result);
+    continuous_section(out, result);
     figure("figure_room_map.svg");
     outcome_tables(out, result);
     capability_table(out, result, bundle);

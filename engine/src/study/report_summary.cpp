@@ -81,8 +81,7 @@ std::string continuous_summary(const StudyResult& study, const SceneBundle& bund
     for (const SensingComparison& c : comparisons) {
         verdict += format("%s%s %s (incidence %+d, height %+d)",
                           verdict.empty() ? "" : "; ", to_string(c.configuration),
-                          c.paper_claim_holds() ? "holds" : "does not hold",
-                          c.gained("incidence"), c.gained("height"));
+                          c.verdict().c_str(), c.gained("incidence"), c.gained("height"));
     }
     return text +
            "  the paper's \"recovers one incidence-class change, height unchanged\": " +

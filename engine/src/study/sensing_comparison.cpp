@@ -15,6 +15,13 @@ bool SensingComparison::paper_claim_holds() const {
     return gained("incidence") == 1 && gained("height") == 0;
 }
 
+std::string SensingComparison::verdict() const {
+    int changes = 0;
+    for (const ClassComparison& c : classes) changes += c.changes;
+    if (stations == changes) return "nothing to recover";
+    return paper_claim_holds() ? "holds" : "does not hold";
+}
+
 std::vector<SensingComparison> compare_sensing(const StudyResult& study) {
     std::vector<SensingComparison> all;
     if (study.sensing != Sensing::kContinuous) return all;

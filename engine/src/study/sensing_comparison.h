@@ -27,6 +27,9 @@ struct SensingComparison {
     // The paper's statement: continuous sensing recovers one incidence-class change
     // and leaves the height result unchanged.
     bool paper_claim_holds() const;
+    // "holds", "does not hold", or "nothing to recover" when the stations already
+    // observe every change.
+    std::string verdict() const;
     int gained(const std::string& observability_class) const;
 };
 
