@@ -3,8 +3,9 @@
 
 Usage: validate_json_outputs.py DELTASEEK_BINARY SCHEMA_DIR [WORK_DIR]
 
-Runs poses, envelope, sweep (both sensors and one), paths and study (stdout and
-study.json of --out) on the shipped scene, and checks each document against its
+Runs poses, envelope, sweep (both sensors and one), paths, study (stdout and
+study.json of --out) and replay (a trajectory written here; stdout and replay.json of
+--out DIR) on the shipped scene, and checks each document against its
 schema, header included. Exits 1 on the first document that does not validate,
 printing where and why.
 """
@@ -67,6 +68,30 @@ def main():
         run(binary, ["study", "--json", "--quiet", "--out", str(out)])
         check(store, "study.schema.json", json.loads((out / "study.json").read_text()),
               "study --out DIR: study.json")
+        # A trajectory by Hall B's start: a bare camera, then wrist and chassis sensors.
+        trajectory = pathlib.Path(work) / "trajectory.yaml"
+        trajectory.write_text(
+            "schema_version: 1\ntrajectory: {id: schema_check, frame_id: world}\n"
+            "viewpoints:\n"
+            "  - camera: {xyz: [6.8, 4.7, 1.2], rpy: [0, 0, 3.1416]}\n"
+            "  - base: {xyz: [6.8, 3.7, 0], yaw: -1.5708}\n"
+            "    camera: {xyz: [6.8, 3.7, 1.2]}\n"
+            "    sensors:\n"
+            "      wrist: {xyz: [6.8, 3.7, 1.2], rpy: [0, 0, -1.5708]}\n"
+            "      chassis: {xyz: [6.8, 3.24, 0.42], rpy: [0, 0.17, -1.5708]}\n")
+        for args in [["--trajectory", str(trajectory)],
+                     ["--trajectory", str(trajectory), "--distance", "euclidean",
+                      "--sensors", "chassis", "--far", "6"]]:
+            check(store, "replay.schema.json", run(binary, ["replay", "--json", *args]),
+                  "deltaseek replay " + (" ".join(args[2:]) or "(defaults)"))
+        replay_out = str(pathlib.Path(work) / "replay") + "/"
+        run_text = subprocess.run([binary, "replay", "--quiet", "--trajectory", str(trajectory),
+                                   "--out", replay_out], capture_output=True, text=True)
+        if run_text.returncode != 0:
+            sys.exit(f"deltaseek replay --out DIR: exit {run_text.returncode}: {run_text.stderr}")
+        check(store, "replay.schema.json",
+              json.loads((pathlib.Path(replay_out) / "replay.json").read_text()),
+              "replay --out DIR: replay.json")
         # A generated storey: unreachable pairs, a study with no changes.
         storey = pathlib.Path(work) / "storey"
         subprocess.run([binary, "generate", "storey", "--seed", "1", "--out", str(storey)],

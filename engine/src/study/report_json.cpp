@@ -7,6 +7,7 @@
 
 #include "deltaseek/build_info.h"
 #include "deltaseek/pose.h"
+#include "deltaseek/replay_report.h"
 #include "study/json_numbers.h"
 
 namespace deltaseek {
@@ -247,6 +248,68 @@ std::string poses_json(const Provenance& provenance, const CandidateSet& candida
 
 std::string envelope_json(const Provenance& provenance, const EnvelopeReport& report) {
     return document(provenance, envelope_entry(report));
+}
+
+}  // namespace deltaseek
+
+namespace deltaseek {
+namespace {
+
+json replay_record(const DetectionRecord& r) {
+    const auto text_or_null = [](const std::optional<std::string>& value) {
+        return value ? json(*value) : json(nullptr);
+    };
+    return {
+        {"id", r.id},
+        {"type", to_string(r.type)},
+        {"element_id", r.element_id},
+        {"element_class", r.element_class},
+        {"class", r.observability_class},
+        {"severity", r.severity},
+        {"detected", r.detected},
+        {"first_viewpoint", r.first_viewpoint ? json(*r.first_viewpoint) : json(nullptr)},
+        {"best_visible_fraction", r.best_visible_fraction},
+        {"evidence", text_or_null(r.evidence)},
+        {"sensor", r.sensor ? json(to_string(*r.sensor)) : json(nullptr)},
+        {"distance_at_detection",
+         r.distance_at_detection ? json(*r.distance_at_detection) : json(nullptr)}};
+}
+
+}  // namespace
+
+std::string replay_json(const Provenance& provenance, const ReplayResult& result) {
+    const ReplaySummary& s = result.summary;
+    json doc;
+    doc["summary"] = {{"deviation_count", s.deviation_count},
+                      {"detected_count", s.detected_count},
+                      {"detection_rate", s.detection_rate},
+                      {"viewpoint_count", s.viewpoint_count},
+                      {"total_traversal_distance", s.total_traversal_distance}};
+    json budgets = json::object();
+    for (const BudgetPoint& b : s.at_budget) {
+        budgets[b.key] = {{"distance", b.distance},
+                          {"detections", b.detections},
+                          {"detection_rate", b.detection_rate}};
+    }
+    doc["detection_rate_at_budget"] = std::move(budgets);
+    json curve = json::array();
+    for (const CurvePoint& p : s.budget_curve) {
+        curve.push_back({{"viewpoint_index", p.viewpoint_index},
+                         {"distance", p.distance},
+                         {"detections", p.detections},
+                         {"detection_rate", p.detection_rate}});
+    }
+    doc["budget_curve"] = std::move(curve);
+    json detections = json::array();
+    for (const DetectionRecord& r : result.detections)
+        detections.push_back(replay_record(r));
+    doc["detections"] = std::move(detections);
+    doc["scenario_id"] = result.scenario_id;
+    doc["trajectory_id"] = result.trajectory_id;
+    doc["poses_scored"] = {{"wrist", result.wrist_poses},
+                           {"chassis", result.chassis_poses}};
+    doc["snapped_bases"] = result.snapped_bases;
+    return document(provenance, doc);
 }
 
 }  // namespace deltaseek

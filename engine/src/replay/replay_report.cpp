@@ -1,0 +1,94 @@
+#include <cctype>
+#include <string>
+#include <string_view>
+
+#include "deltaseek/replay_report.h"
+#include "study/text_cells.h"
+
+namespace deltaseek {
+namespace {
+
+using textfmt::fixed;
+
+// Markdown punctuation in ids and names is backslash-escaped, so a table keeps its
+// cells; an underscore inside a word stays as it is.
+std::string md(const std::string& text) {
+    const auto is_word = [&](std::size_t i) {
+        return i < text.size() && std::isalnum(static_cast<unsigned char>(text[i])) != 0;
+    };
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        const bool escape =
+            c == '_' ? !(i > 0 && is_word(i - 1) && is_word(i + 1))
+                     : std::string_view("\\`*[]<>|&#").find(c) != std::string_view::npos;
+        if (escape) out += '\\';
+        out += c == '\n' ? ' ' : c;
+    }
+    return out;
+}
+
+std::string percent(double rate) { return fixed(100.0 * rate, 1) + " %"; }
+
+std::string sensors_text(Configuration sensors) {
+    return sensors == Configuration::kBoth ? "wrist and chassis" : to_string(sensors);
+}
+
+}  // namespace
+
+std::string replay_markdown(const ReplayResult& result, const SceneBundle& bundle,
+                            const Trajectory& trajectory, const ReplayOptions& options) {
+    const ReplaySummary& s = result.summary;
+    std::string text = "# Replay of trajectory " + md(result.trajectory_id) + "\n\n";
+    text += "Scene " + md(bundle.name) + ", scenario " + md(result.scenario_id) + ": " +
+            std::to_string(s.deviation_count) + " changes. Trajectory " +
+            md(trajectory.path.empty() ? result.trajectory_id : trajectory.path) + ": " +
+            std::to_string(s.viewpoint_count) + " viewpoints, " +
+            std::to_string(result.wrist_poses) + " wrist and " +
+            std::to_string(result.chassis_poses) + " chassis camera poses scored (" +
+            sensors_text(options.sensors) + " active, far " +
+            fixed(options.camera.far, 2) + " m).\n\n";
+    text += "- detected: " + std::to_string(s.detected_count) + " of " +
+            std::to_string(s.deviation_count) + " (" + percent(s.detection_rate) + ")\n";
+    text += "- total traversal distance: " + fixed(s.total_traversal_distance, 3) +
+            " m (" + to_string(options.distance) +
+            ", from the first viewpoint; the leg from the start is not counted)\n";
+    if (result.snapped_bases > 0) {
+        text += "- bases inside an obstacle, snapped to the nearest free cell: " +
+                std::to_string(result.snapped_bases) + "\n";
+    }
+    text += "\n| budget | distance (m) | detections | rate |\n|---|---:|---:|---:|\n";
+    for (const BudgetPoint& b : s.at_budget) {
+        text += "| " + b.key + " | " + fixed(b.distance, 3) + " | " +
+                std::to_string(b.detections) + " | " + percent(b.detection_rate) + " |\n";
+    }
+    text +=
+        "\n| change | class | type | detected | viewpoint | sensor | evidence | best V | "
+        "distance (m) |\n|---|---|---|---|---:|---|---|---:|---:|\n";
+    for (const DetectionRecord& r : result.detections) {
+        text += "| " + md(r.id) + " | " + md(r.observability_class) + " | " +
+                to_string(r.type) + " | " + (r.detected ? "yes" : "no") + " | " +
+                (r.first_viewpoint ? std::to_string(*r.first_viewpoint) : "—") + " | " +
+                (r.sensor ? to_string(*r.sensor) : "—") + " | " +
+                (r.evidence ? *r.evidence : "—") + " | " +
+                fixed(r.best_visible_fraction, 4) + " | " +
+                (r.distance_at_detection ? fixed(*r.distance_at_detection, 3) : "—") +
+                " |\n";
+    }
+    text +=
+        "\nA change is detected at the first viewpoint, and within it the first active "
+        "camera, whose evidence reaches V >= 0.05 (docs/replay.md).\n";
+    return text;
+}
+
+FileSet replay_files(const Provenance& provenance, const ReplayResult& result,
+                     const SceneBundle& bundle, const Trajectory& trajectory,
+                     const ReplayOptions& options) {
+    return {
+        {"replay.json", replay_json(provenance, result)},
+        {"replay.md", replay_markdown(result, bundle, trajectory, options) +
+                          "\n![Detections against distance](detection_distance.svg)\n"},
+        {"detection_distance.svg", replay_figure(result, trajectory, options)}};
+}
+
+}  // namespace deltaseek
