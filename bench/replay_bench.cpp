@@ -1,6 +1,6 @@
 // Replay of a 10,000-viewpoint trajectory on Hall B (docs/replay.md; issue target:
 // under 0.1 s). The trajectory is a serpentine over the candidate room: stops 0.1 m
-// apart in rows 0.25 m apart, four headings at each (a look-around), each viewpoint with
+// apart in rows 0.2 m apart, four headings at each (a look-around), each viewpoint with
 // a wrist camera (the postures in turn) and the chassis camera, so 20,000 camera poses.
 // Stops in an obstacle are left out, so the stops are 2,500 or fewer (the counter says).
 //   replay_bench --benchmark_filter=Euclidean
@@ -35,14 +35,14 @@ const Fixture& fixture() {
         f.bundle = load_scene_folder(DELTASEEK_SOURCE_DIR "/scenes/hall_b");
         f.robot = load_robot(DELTASEEK_SOURCE_DIR "/scenes/robots/husky_a300_ur5e.yaml");
         const std::array<double, 4> room = *f.bundle.defaults.room;
-        // Rows 0.25 m apart across the room, stops 0.1 m apart along each row, on
+        // Rows 0.2 m apart across the room, stops 0.1 m apart along each row, on
         // free ground only (nominal grid, obstacles inflated by the robot's radius).
         OccupancyGridOptions grid_options;
         grid_options.inflation = f.robot.circumscribed_radius;
         const OccupancyGrid grid(f.bundle.nominal, grid_options);
         std::vector<Eigen::Vector2d> stops;
         int row = 0;
-        for (double y = room[1]; y <= room[3] && stops.size() < 2500; y += 0.25, ++row) {
+        for (double y = room[1]; y <= room[3] && stops.size() < 2500; y += 0.2, ++row) {
             for (int k = 0; k <= 70 && stops.size() < 2500; ++k) {
                 const Eigen::Vector2d xy(room[0] + 0.1 * (row % 2 == 1 ? 70 - k : k), y);
                 if (grid.is_free(grid.nearest_cell(xy))) stops.push_back(xy);

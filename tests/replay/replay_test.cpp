@@ -1,11 +1,13 @@
 #include "deltaseek/replay.h"
 
 #include <filesystem>
+#include <random>
 
 #include <gtest/gtest.h>
 
 #include "deltaseek/candidate_poses.h"
 #include "deltaseek/error.h"
+#include "deltaseek/occupancy_grid.h"
 #include "deltaseek/sensor_poses.h"
 #include "deltaseek/study.h"
 #include "test_paths.h"
@@ -179,6 +181,12 @@ TEST(Replay, GridDistanceAndItsErrors) {
     EXPECT_GE(r.distances[2], std::hypot(1.5, 1.0) - 1e-6);
     EXPECT_LT(r.distances[2], 2.5);
     EXPECT_EQ(r.snapped_bases, 0);
+    options.visibility.threads = 2;  // legs and scoring in parallel: the same result
+    const ReplayResult two = evaluate_trajectory(bundle, t, options);
+    EXPECT_EQ(two.distances, r.distances);
+    EXPECT_EQ(two.detections[0].best_visible_fraction,
+              r.detections[0].best_visible_fraction);
+    options.visibility.threads = 1;
 
     // The crate's old place is an obstacle of the nominal scene, too far from free
     // ground to snap; the file's line is named.
@@ -324,6 +332,54 @@ TEST(Replay, UnreachableLegSaysWhich) {
         EXPECT_STREQ(e.what(),
                      "cut.yaml:9: viewpoint 2: no drivable path from viewpoint 1 at "
                      "(1.000, 1.000) to its base (4.000, 1.000) (--distance grid)");
+    }
+}
+
+}  // namespace
+}  // namespace deltaseek
+
+namespace deltaseek {
+namespace {
+
+// The legs of a random walk over Hall B (short steps and long jumps, bases snapped out
+// of obstacles among them) add up exactly as DrivableDistance's own distances do.
+TEST(Replay, GridLegsAreDrivableDistances) {
+    const SceneBundle bundle = load_scene_folder(test::hall_b_dir());
+    OccupancyGridOptions grid_options;
+    grid_options.inflation = load_robot(default_robot_path()).circumscribed_radius;
+    const DrivableDistance grid(OccupancyGrid(bundle.nominal, grid_options));
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> step(-0.3, 0.3);
+    std::uniform_real_distribution<double> x(2.9, 9.9), y(-6.2, 6.3);
+    Trajectory t;
+    Eigen::Vector2d at(6.8, 4.7);
+    int snapped = 0;
+    while (t.viewpoints.size() < 600) {
+        const bool jump = t.viewpoints.size() % 50 == 49;
+        const Eigen::Vector2d next =
+            jump ? Eigen::Vector2d(x(random), y(random))
+                 : Eigen::Vector2d(at + Eigen::Vector2d(step(random), step(random)));
+        const bool in_room =
+            next.x() >= 2.9 && next.x() <= 9.9 && next.y() >= -6.2 && next.y() <= 6.3;
+        const std::optional<GridLocation> located = grid.locate(next);
+        if (!in_room || !located || !grid.distance(at, next)) continue;
+        snapped += located->snapped() ? 1 : 0;
+        t.viewpoints.push_back(viewpoint_at(next, 0.0, {}));
+        at = next;
+    }
+    ASSERT_GT(snapped, 0);
+    int counted = 0;
+    const std::vector<double> d = cumulative_distance(t, grid, &counted, 2);
+    EXPECT_EQ(counted, snapped);
+    double sum = 0.0;
+    ASSERT_EQ(d.size(), t.viewpoints.size());
+    EXPECT_EQ(d[0], 0.0);
+    for (std::size_t i = 1; i < d.size(); ++i) {
+        const std::optional<double> leg = grid.distance(
+            t.viewpoints[i - 1].base_xyz.head<2>(), t.viewpoints[i].base_xyz.head<2>());
+        ASSERT_TRUE(leg.has_value()) << i;
+        sum += *leg;
+        ASSERT_EQ(d[i], sum) << i;
     }
 }
 

@@ -114,9 +114,10 @@ std::vector<double> cumulative_distance(std::span<const Eigen::Vector3d> bases);
 // Throws InputError at the trajectory's viewpoint (FILE:LINE: viewpoint i: ...) when
 // a base cannot be located or a leg has no drivable path (the reference would give
 // infinity). `snapped` (optional) receives the number of bases inside an obstacle.
+// The legs are measured on `threads` threads; the result does not depend on it.
 std::vector<double> cumulative_distance(const Trajectory& trajectory,
                                         const DrivableDistance& grid,
-                                        int* snapped = nullptr);
+                                        int* snapped = nullptr, int threads = 1);
 
 // reference-pipeline §10 `summarize`: counts over the records' first viewpoints and
 // detection distances round(d[first], 6). Throws std::invalid_argument when a

@@ -1,5 +1,8 @@
 #include "deltaseek/replay.h"
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <stdexcept>
 
@@ -77,6 +80,38 @@ InputError viewpoint_error(const Trajectory& trajectory, int index,
     const int line = trajectory.viewpoints[index].line;
     const std::string file = trajectory.path.empty() ? "trajectory" : trajectory.path;
     return line > 0 ? InputError(file, line, what) : InputError(file, what);
+}
+
+constexpr double kSqrt2 = 1.41421356237309504880;
+
+// The drivable distance of a leg whose two free cells span a rectangle of free cells,
+// without a distance field: the octile path (min(|dr|, |dc|) diagonals, the rest edge
+// steps) stays inside the rectangle, and no 8-connected path is shorter, so it is
+// the grid's shortest path, and since sqrt(2) is irrational its step counts are the
+// only shortest ones (docs/model.md §6). The value is written as DrivableDistance
+// writes it: snap(a) + resolution * (edges + diagonals * sqrt(2)) + snap(b).
+// nullopt when the cells are the same or the rectangle holds an occupied cell (the
+// caller asks DrivableDistance). Checked against DrivableDistance in replay_test.
+std::optional<double> free_rectangle_distance(const OccupancyGrid& grid,
+                                              const GridLocation& from,
+                                              const GridLocation& to) {
+    if (from.cell == to.cell) return std::nullopt;
+    const GridCell& a = from.free_cell;
+    const GridCell& b = to.free_cell;
+    const int dr = std::abs(a.row - b.row);
+    const int dc = std::abs(a.col - b.col);
+    // A long leg is cheaper through one field than through a large rectangle.
+    if (static_cast<long long>(dr + 1) * (dc + 1) > 4096) return std::nullopt;
+    for (int r = std::min(a.row, b.row); r <= std::max(a.row, b.row); ++r) {
+        for (int c = std::min(a.col, b.col); c <= std::max(a.col, b.col); ++c) {
+            if (grid.is_occupied({r, c})) return std::nullopt;
+        }
+    }
+    const int diagonals = std::min(dr, dc);
+    const int edges = std::max(dr, dc) - diagonals;
+    const double key =
+        static_cast<double>(edges) + static_cast<double>(diagonals) * kSqrt2;
+    return from.snap + grid.resolution() * key + to.snap;
 }
 
 std::string short_number(double value) {
@@ -183,7 +218,8 @@ std::vector<double> cumulative_distance(std::span<const Eigen::Vector3d> bases) 
 }
 
 std::vector<double> cumulative_distance(const Trajectory& trajectory,
-                                        const DrivableDistance& grid, int* snapped) {
+                                        const DrivableDistance& grid, int* snapped,
+                                        int threads) {
     std::vector<GridLocation> located;
     int snaps = 0;
     for (int i = 0; i < static_cast<int>(trajectory.viewpoints.size()); ++i) {
@@ -202,22 +238,34 @@ std::vector<double> cumulative_distance(const Trajectory& trajectory,
         snaps += at->snapped() ? 1 : 0;
         located.push_back(*at);
     }
-    std::vector<double> d;
+    // Each leg on its own (a distance field per source cell, computed in parallel);
+    // the sum runs in order afterwards, so d does not depend on the thread count.
+    const int legs = static_cast<int>(located.size()) - 1;
+    std::vector<double> leg(std::max(legs, 0), 0.0);
+    std::vector<std::uint8_t> unreachable(leg.size(), 0);
+#pragma omp parallel for schedule(dynamic, 16) num_threads(std::max(threads, 1))
+    for (int i = 0; i < legs; ++i) {
+        std::optional<double> length =
+            free_rectangle_distance(grid.grid(), located[i], located[i + 1]);
+        if (!length) length = grid.distance(located[i], located[i + 1]);
+        if (length) {
+            leg[i] = *length;
+        } else {
+            unreachable[i] = 1;
+        }
+    }
+    std::vector<double> d{0.0};
     d.reserve(located.size());
-    for (std::size_t i = 0; i < located.size(); ++i) {
-        if (i == 0) {
-            d.push_back(0.0);
-            continue;
-        }
-        const std::optional<double> leg = grid.distance(located[i - 1], located[i]);
-        if (!leg) {
+    for (int i = 0; i < legs; ++i) {
+        if (unreachable[i] != 0) {
             throw viewpoint_error(
-                trajectory, static_cast<int>(i),
-                "no drivable path from viewpoint " + std::to_string(i - 1) + " at " +
-                    xy_text(trajectory.viewpoints[i - 1].base_xyz) + " to its base " +
-                    xy_text(trajectory.viewpoints[i].base_xyz) + " (--distance grid)");
+                trajectory, i + 1,
+                "no drivable path from viewpoint " + std::to_string(i) + " at " +
+                    xy_text(trajectory.viewpoints[i].base_xyz) + " to its base " +
+                    xy_text(trajectory.viewpoints[i + 1].base_xyz) +
+                    " (--distance grid)");
         }
-        d.push_back(d.back() + *leg);
+        d.push_back(d.back() + leg[i]);
     }
     if (snapped != nullptr) *snapped = snaps;
     return d;
@@ -272,7 +320,8 @@ ReplayResult evaluate_trajectory(const SceneBundle& bundle, const Trajectory& tr
         OccupancyGridOptions grid_options;
         grid_options.inflation = options.inflation;
         const DrivableDistance grid(OccupancyGrid(bundle.nominal, grid_options));
-        result.distances = cumulative_distance(trajectory, grid, &result.snapped_bases);
+        result.distances = cumulative_distance(trajectory, grid, &result.snapped_bases,
+                                               options.visibility.threads);
     } else {
         std::vector<Eigen::Vector3d> bases;
         for (const TrajectoryViewpoint& v : trajectory.viewpoints)
