@@ -93,6 +93,22 @@ TEST(CliReplay, TextOutFileAndOutFolder) {
               "replay");
 }
 
+TEST(CliReplay, HelpAndACameraOnlyTrajectoryWithTheChassis) {
+    auto result = test::run_cli("replay --help");
+    EXPECT_EQ(result.status, 0);
+    EXPECT_NE(result.out.find("--trajectory"), std::string::npos);
+    const std::string bare = test::write_temp_file(
+        "replay_bare.yaml", "viewpoints:\n  - camera: {xyz: [6.8, 4.7, 1.2]}\n");
+    result = test::run_cli("replay --sensors chassis --trajectory " + bare);
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_NE(result.out.find("No camera pose scored: the trajectory has no chassis "
+                              "camera (a viewpoint without a `sensors` mapping has one "
+                              "camera, its `camera` pose, read as the wrist camera)."),
+              std::string::npos)
+        << result.out;
+    EXPECT_NE(result.out.find("- detected: 0 of 8"), std::string::npos);
+}
+
 struct BadCase {
     std::string args;
     std::string err;  // exact stderr

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -89,11 +90,14 @@ void draw_steps(svg::Document& doc, const Axes& axes, const ReplaySummary& summa
     std::vector<svg::Point> marks;
     int previous = 0;
     for (const CurvePoint& p : summary.budget_curve) {
+        // Flat from the previous viewpoint, then up at this one: a step per first
+        // detection; repeated corners (viewpoints at one base) are left out.
         const double x = axes.x(p.distance);
-        if (points.empty()) points.push_back({x, axes.y(0)});
-        points.push_back({x, axes.y(previous)});
+        for (const svg::Point& corner :
+             {svg::Point(x, axes.y(previous)), svg::Point(x, axes.y(p.detections))}) {
+            if (points.empty() || points.back() != corner) points.push_back(corner);
+        }
         if (p.detections != previous) marks.push_back({x, axes.y(p.detections)});
-        points.push_back({x, axes.y(p.detections)});
         previous = p.detections;
     }
     const svg::Style line = stroke(svg::configuration_colour("both"), 2.0);
@@ -133,7 +137,9 @@ std::string replay_figure(const ReplayResult& result, const Trajectory& trajecto
                  std::to_string(s.detected_count) + " of " +
                      std::to_string(s.deviation_count) + " changes of scenario " +
                      result.scenario_id + " detected; trajectory " +
-                     (trajectory.path.empty() ? result.trajectory_id : trajectory.path));
+                     (trajectory.path.empty()
+                          ? result.trajectory_id
+                          : std::filesystem::path(trajectory.path).filename().string()));
     draw_axes(doc, axes, x_ticks);
     draw_budgets(doc, axes, s);
     draw_steps(doc, axes, s);

@@ -48,6 +48,12 @@ std::string replay_markdown(const ReplayResult& result, const SceneBundle& bundl
             std::to_string(result.chassis_poses) + " chassis camera poses scored (" +
             sensors_text(options.sensors) + " active, far " +
             fixed(options.camera.far, 2) + " m).\n\n";
+    if (result.wrist_poses + result.chassis_poses == 0) {
+        text += "No camera pose scored: the trajectory has no " +
+                std::string(to_string(options.sensors)) +
+                " camera (a viewpoint without a `sensors` mapping has one camera, its "
+                "`camera` pose, read as the wrist camera).\n\n";
+    }
     text += "- detected: " + std::to_string(s.detected_count) + " of " +
             std::to_string(s.deviation_count) + " (" + percent(s.detection_rate) + ")\n";
     text += "- total traversal distance: " + fixed(s.total_traversal_distance, 3) +
