@@ -323,6 +323,8 @@ TEST(Replay, UnreachableLegSaysWhich) {
     }
     t.viewpoints.pop_back();
     EXPECT_EQ(cumulative_distance(t, grid), (std::vector<double>{0.0, 1.0}));
+    EXPECT_TRUE(cumulative_distance(Trajectory{}, grid).empty());
+    EXPECT_TRUE(cumulative_distance(std::vector<Eigen::Vector3d>{}).empty());
     t.viewpoints.push_back(viewpoint_at({4.0, 1.0}, 0.0, {}));
     t.viewpoints.back().line = 9;
     try {

@@ -254,8 +254,9 @@ std::vector<double> cumulative_distance(const Trajectory& trajectory,
             unreachable[i] = 1;
         }
     }
-    std::vector<double> d{0.0};
+    std::vector<double> d;
     d.reserve(located.size());
+    if (!located.empty()) d.push_back(0.0);
     for (int i = 0; i < legs; ++i) {
         if (unreachable[i] != 0) {
             throw viewpoint_error(
