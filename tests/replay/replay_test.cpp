@@ -254,8 +254,8 @@ TEST(Replay, MatchesTheStudyOnItsOwnRoutes) {
     study_options.camera = robot.camera;
     const StudyResult study = run_study(bundle, robot, study_options);
 
-    const std::vector<SensorPose> chassis = chassis_poses(study.candidates, robot);
-    const std::vector<SensorPose> wrist = wrist_poses(study.candidates, robot);
+    const std::vector<SensorPose> chassis = chassis_poses(study.poses.candidates, robot);
+    const std::vector<SensorPose> wrist = wrist_poses(study.poses.candidates, robot);
     const auto wrist_pose = [&](int base, int posture) -> const SensorPose* {
         for (const SensorPose& p : wrist) {
             if (p.base_pose == base && p.posture == posture) return &p;
@@ -267,8 +267,8 @@ TEST(Replay, MatchesTheStudyOnItsOwnRoutes) {
         Trajectory t;
         t.id = to_string(route.configuration);
         for (const RouteStation& s : route.route.stations) {
-            const Viewpoint& v = study.viewpoints[s.viewpoint];
-            const BasePose& base = study.candidates.base_poses[v.base_pose];
+            const Viewpoint& v = study.poses.viewpoints[s.viewpoint];
+            const BasePose& base = study.poses.candidates.base_poses[v.base_pose];
             std::vector<TrajectoryCamera> cameras;
             // The study's order: wrist before chassis; a wrist camera below the arm's
             // min_camera_height does not exist.
