@@ -136,5 +136,50 @@ TEST(CliStudy, OptionsAndBadInput) {
     EXPECT_NE(result.err.find("does not exist"), std::string::npos) << result.err;
 }
 
+// --sensing stations is the default: the same bytes, text and JSON. Continuous
+// sensing says what it found beside the stations-only result.
+TEST(CliStudy, SensingOption) {
+    const auto plain = test::run_cli("study --quiet");
+    const auto stations = test::run_cli("study --quiet --sensing stations");
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    EXPECT_EQ(stations.out, plain.out);
+    EXPECT_EQ(test::run_cli("study --quiet --json --sensing stations").out,
+              test::run_cli("study --quiet --json").out);
+    EXPECT_EQ(plain.out.find("continuous"), std::string::npos);
+    const auto continuous = test::run_cli("study --quiet --sensing continuous");
+    ASSERT_EQ(continuous.status, 0) << continuous.err;
+    EXPECT_NE(continuous.out.find("recovered I2-standing-panel (incidence)"),
+              std::string::npos)
+        << continuous.out;
+    EXPECT_NE(continuous.out.find("chassis holds (incidence +1, height +0)"),
+              std::string::npos)
+        << continuous.out;
+}
+
+TEST(CliStudy, SensingBadInput) {
+    const struct {
+        const char* args;
+        const char* line;
+    } cases[] = {
+        {"--sensing sometimes", "--sensing: sometimes not in {stations,continuous}"},
+        {"--sensing continuous --sample-step 0",
+         "--sample-step: must be a positive finite number, got '0'"},
+        {"--sensing continuous --sample-step 1.5",
+         "--sample-step: must be at most 1, got '1.5'"},
+        {"--sensing continuous --sample-step nan",
+         "--sample-step: must be a positive finite number, got 'nan'"},
+        {"--sensing continuous --turn-step-deg 0",
+         "--turn-step-deg: must be a positive finite number, got '0'"},
+        {"--sensing continuous --turn-step-deg 200",
+         "--turn-step-deg: must be at most 180, got '200'"},
+    };
+    for (const auto& c : cases) {
+        const auto result = test::run_cli(std::string("study --quiet ") + c.args);
+        EXPECT_EQ(result.status, 2) << c.args;
+        EXPECT_EQ(result.err, std::string(c.line) + "\n") << c.args;
+        EXPECT_TRUE(result.out.empty()) << c.args;
+    }
+}
+
 }  // namespace
 }  // namespace deltaseek
