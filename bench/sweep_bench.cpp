@@ -69,10 +69,13 @@ BENCHMARK(SweepHallB)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// The whole study: three configurations, exhaustive counts, path statistics.
+// The whole study: three configurations, exhaustive counts, path statistics; with
+// continuous sensing (continuous = 1) its routes are also sensed every 0.06 m and
+// every 5 degrees of turn, the stations-only study (continuous = 0) the baseline.
 void StudyHallB(benchmark::State& state) {
     const Workload& w = workload();
     StudyOptions options;
+    options.sensing = state.range(1) != 0 ? Sensing::kContinuous : Sensing::kStations;
     options.candidates.room = w.scene.defaults.room;
     options.candidates.start_hint = *w.scene.defaults.start;
     options.visibility.threads = static_cast<int>(state.range(0));
@@ -85,9 +88,11 @@ void StudyHallB(benchmark::State& state) {
 }
 
 BENCHMARK(StudyHallB)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgNames({"threads", "continuous"})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Args({2, 0})
+    ->Args({2, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
