@@ -13,6 +13,9 @@ namespace deltaseek {
 
 enum class GeometryType { kBox, kCylinder, kSphere, kMesh };
 
+// "box", "cylinder", "sphere", "mesh": the manifest's geometry.type.
+const char* to_string(GeometryType type);
+
 // Element geometry as the manifest gives it. Paper mode uses box_size() for every
 // type (docs/model.md §2: cylinders become [2r, 2r, length], spheres [2r, 2r, 2r]).
 struct Geometry {

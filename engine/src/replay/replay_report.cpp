@@ -9,24 +9,7 @@ namespace deltaseek {
 namespace {
 
 using textfmt::fixed;
-
-// Markdown punctuation in ids and names is backslash-escaped, so a table keeps its
-// cells; an underscore inside a word stays as it is.
-std::string md(const std::string& text) {
-    const auto is_word = [&](std::size_t i) {
-        return i < text.size() && std::isalnum(static_cast<unsigned char>(text[i])) != 0;
-    };
-    std::string out;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        const bool escape =
-            c == '_' ? !(i > 0 && is_word(i - 1) && is_word(i + 1))
-                     : std::string_view("\\`*[]<>|&#").find(c) != std::string_view::npos;
-        if (escape) out += '\\';
-        out += c == '\n' ? ' ' : c;
-    }
-    return out;
-}
+using textfmt::md;
 
 std::string percent(double rate) { return fixed(100.0 * rate, 1) + " %"; }
 

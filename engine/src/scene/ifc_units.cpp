@@ -571,10 +571,9 @@ IfcStepInfo scan_ifc_step(const std::string& path) {
                 // The value is typed, IFCLENGTHMEASURE(0.3048); an untyped or empty
                 // first argument has no factor (reported below).
                 const std::size_t open = m.empty() ? std::string::npos : m[0].find('(');
-                const double value =
-                    open == std::string::npos
-                        ? 0.0
-                        : std::strtod(m[0].c_str() + open + 1, nullptr);
+                const double value = open == std::string::npos
+                                         ? 0.0
+                                         : std::strtod(m[0].c_str() + open + 1, nullptr);
                 double base = 1.0;
                 if (m.size() > 1) {
                     if (const Entity* si = find(reference(m[1]));

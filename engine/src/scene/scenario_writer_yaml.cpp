@@ -198,20 +198,6 @@ class Writer {
     std::string out_;
 };
 
-const char* geometry_name(GeometryType type) {
-    switch (type) {
-        case GeometryType::kBox:
-            return "box";
-        case GeometryType::kCylinder:
-            return "cylinder";
-        case GeometryType::kSphere:
-            return "sphere";
-        case GeometryType::kMesh:
-            return "mesh";
-    }
-    return "box";
-}
-
 void write_element(Writer& w, int indent, const Element& e) {
     w.text(indent, "id", e.id);
     w.text(indent, "ifc_class", e.ifc_class);
@@ -220,7 +206,7 @@ void write_element(Writer& w, int indent, const Element& e) {
     w.numbers(indent + 2, "xyz", e.pose.xyz);
     w.numbers(indent + 2, "rpy", e.pose.rpy);
     w.open(indent, "geometry");
-    w.text(indent + 2, "type", geometry_name(e.geometry.type));
+    w.text(indent + 2, "type", to_string(e.geometry.type));
     switch (e.geometry.type) {
         case GeometryType::kBox:
             w.numbers(indent + 2, "size", e.geometry.size);

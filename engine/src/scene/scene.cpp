@@ -5,6 +5,20 @@
 
 namespace deltaseek {
 
+const char* to_string(GeometryType type) {
+    switch (type) {
+        case GeometryType::kBox:
+            return "box";
+        case GeometryType::kCylinder:
+            return "cylinder";
+        case GeometryType::kSphere:
+            return "sphere";
+        case GeometryType::kMesh:
+            return "mesh";
+    }
+    return "box";
+}
+
 Eigen::Vector3d Element::box_size() const {
     switch (geometry.type) {
         case GeometryType::kCylinder:

@@ -15,20 +15,6 @@ void emit_numbers(YAML::Emitter& out, const Vector& values, NumberFormat number)
     out << YAML::EndSeq;
 }
 
-const char* geometry_name(GeometryType type) {
-    switch (type) {
-        case GeometryType::kBox:
-            return "box";
-        case GeometryType::kCylinder:
-            return "cylinder";
-        case GeometryType::kSphere:
-            return "sphere";
-        case GeometryType::kMesh:
-            return "mesh";
-    }
-    return "box";
-}
-
 }  // namespace
 
 // Values a person wrote (at most 9 decimals) read back exactly. A computed value keeps
@@ -102,7 +88,7 @@ void emit_pose(YAML::Emitter& out, const Pose& pose, NumberFormat number) {
 
 void emit_geometry(YAML::Emitter& out, const Geometry& g, NumberFormat number) {
     out << YAML::BeginMap;
-    out << YAML::Key << "type" << YAML::Value << geometry_name(g.type);
+    out << YAML::Key << "type" << YAML::Value << to_string(g.type);
     switch (g.type) {
         case GeometryType::kBox:
         case GeometryType::kMesh:

@@ -13,6 +13,7 @@ namespace deltaseek {
 namespace {
 
 using textfmt::fixed;
+using textfmt::md;
 
 std::string metres(const std::optional<double>& value, int digits = 2) {
     return value ? fixed(*value, digits) : "—";
@@ -23,22 +24,6 @@ std::string metres(const std::optional<double>& value, int digits = 2) {
 // underscore inside a word never emphasises, so "hall_b" stays as it is.
 std::string signed_count(int value) {
     return (value > 0 ? "+" : "") + std::to_string(value);
-}
-
-std::string md(const std::string& text) {
-    const auto is_word = [&](std::size_t i) {
-        return i < text.size() && std::isalnum(static_cast<unsigned char>(text[i])) != 0;
-    };
-    std::string out;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        const bool escape =
-            c == '_' ? !(i > 0 && is_word(i - 1) && is_word(i + 1))
-                     : std::string_view("\\`*[]<>|&#").find(c) != std::string_view::npos;
-        if (escape) out += '\\';
-        out += c == '\n' ? ' ' : c;
-    }
-    return out;
 }
 
 std::string class_name(const std::string& observability_class) {

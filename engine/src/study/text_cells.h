@@ -1,7 +1,9 @@
 #pragma once
 
+#include <cctype>
 #include <cstdio>
 #include <string>
+#include <string_view>
 
 namespace deltaseek::textfmt {
 
@@ -13,6 +15,24 @@ inline std::string fixed(double value, int digits) {
     std::string out = buffer;
     if (out.find_first_not_of("-0.") == std::string::npos && out[0] == '-')
         out.erase(0, 1);
+    return out;
+}
+
+// Markdown punctuation in ids and names is backslash-escaped, so a table keeps its
+// cells; an underscore inside a word stays as it is; a line break becomes a space.
+inline std::string md(const std::string& text) {
+    const auto is_word = [&](std::size_t i) {
+        return i < text.size() && std::isalnum(static_cast<unsigned char>(text[i])) != 0;
+    };
+    std::string out;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        const bool escape =
+            c == '_' ? !(i > 0 && is_word(i - 1) && is_word(i + 1))
+                     : std::string_view("\\`*[]<>|&#").find(c) != std::string_view::npos;
+        if (escape) out += '\\';
+        out += c == '\n' ? ' ' : c;
+    }
     return out;
 }
 
