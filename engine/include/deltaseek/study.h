@@ -23,6 +23,8 @@ namespace deltaseek {
 // Which cameras a route may use (docs/model.md §7).
 enum class Configuration { kChassis, kWrist, kBoth };
 const char* to_string(Configuration configuration);
+// True when a route of this configuration senses with `sensor`.
+bool uses(Configuration configuration, Sensor sensor);
 
 // Where a route senses: at its stations only (the paper's model), or also along the
 // driven path between them and while turning in place at each station

@@ -13,11 +13,6 @@
 namespace deltaseek {
 namespace {
 
-bool uses(Configuration configuration, Sensor sensor) {
-    return configuration == Configuration::kBoth ||
-           (configuration == Configuration::kChassis) == (sensor == Sensor::kChassis);
-}
-
 // One evidence source of a change: a single target, named as the reference names it.
 struct Source {
     int change = 0;

@@ -32,11 +32,6 @@ double wrapped(double angle) {
     return angle <= -std::numbers::pi ? angle + 2.0 * std::numbers::pi : angle;
 }
 
-bool uses(Configuration configuration, Sensor sensor) {
-    return configuration == Configuration::kBoth ||
-           (configuration == Configuration::kChassis) == (sensor == Sensor::kChassis);
-}
-
 std::vector<Sample> route_samples(const ConfigurationResult& result,
                                   const StudyResult& study, const Robot& robot,
                                   const ContinuousSensingOptions& options) {

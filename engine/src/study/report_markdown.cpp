@@ -30,11 +30,6 @@ std::string class_name(const std::string& observability_class) {
     return observability_class.empty() ? "unclassified" : observability_class;
 }
 
-bool uses(Configuration configuration, Sensor sensor) {
-    return configuration == Configuration::kBoth ||
-           (configuration == Configuration::kChassis) == (sensor == Sensor::kChassis);
-}
-
 const Capability& capability_of(const StudyResult& result, Sensor sensor) {
     return sensor == Sensor::kChassis ? result.chassis_capability
                                       : result.wrist_capability;

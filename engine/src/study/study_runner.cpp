@@ -57,11 +57,6 @@ PlannerVisibility planner_visibility(const SceneBundle& bundle, const PoseSet& p
     return v;
 }
 
-bool uses(Configuration configuration, Sensor sensor) {
-    return configuration == Configuration::kBoth ||
-           (configuration == Configuration::kChassis) == (sensor == Sensor::kChassis);
-}
-
 // Replays the route's stations against the actual scene (docs/model.md §7):
 // a change is first observed at the first station whose evidence V >= 0.05, the
 // wrist camera tried before the chassis camera.
@@ -112,6 +107,11 @@ ConfigurationResult score_route(Configuration configuration, RouteResult route,
 }
 
 }  // namespace
+
+bool uses(Configuration configuration, Sensor sensor) {
+    return configuration == Configuration::kBoth ||
+           (configuration == Configuration::kChassis) == (sensor == Sensor::kChassis);
+}
 
 const char* to_string(Sensing sensing) {
     return sensing == Sensing::kContinuous ? "continuous" : "stations";
