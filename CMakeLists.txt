@@ -1,16 +1,18 @@
 cmake_minimum_required(VERSION 3.25)
-project(deltaseek VERSION 0.1.0 LANGUAGES CXX)
+project(deltaseek VERSION 0.2.0 LANGUAGES CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+# Only when deltaseek is the project being built: a parent that add_subdirectory()s it
+# keeps its own build type and does not get our tests or benchmarks.
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(DELTASEEK_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(DELTASEEK_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(DELTASEEK_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
+option(DELTASEEK_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(DELTASEEK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DELTASEEK_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; tools/scripts/run_fuzz.sh)" OFF)
 
@@ -34,40 +36,131 @@ if(DELTASEEK_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# One library: the engine (engine/src) and the kernels (kernels/). Files are
-# picked up by folder, so the layout is the build description.
-file(GLOB_RECURSE deltaseek_sources CONFIGURE_DEPENDS
-  ${PROJECT_SOURCE_DIR}/engine/src/*.cpp
-  ${PROJECT_SOURCE_DIR}/kernels/cpu/*.cpp
-  ${PROJECT_SOURCE_DIR}/kernels/reference/*.cpp)
-add_library(deltaseek ${deltaseek_sources})
-target_include_directories(deltaseek
-  PUBLIC ${PROJECT_SOURCE_DIR}/engine/include ${PROJECT_SOURCE_DIR}/kernels/include
-  PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${PROJECT_SOURCE_DIR}/kernels)
-target_link_libraries(deltaseek
-  PUBLIC Eigen3::Eigen
-  PRIVATE embree OpenMP::OpenMP_CXX yaml-cpp nlohmann_json::nlohmann_json assimp::assimp)
-target_compile_definitions(deltaseek PUBLIC DELTASEEK_VERSION="${PROJECT_VERSION}")
-target_link_libraries(deltaseek PRIVATE OpenSSL::Crypto)
-# The git commit, regenerated at every build (only engine/src/io/build_info.cpp reads it).
+# Three libraries, each with its usage requirements (docs/library.md):
+#   deltaseek::kernels  kernels/            ray casting (Embree and OpenMP private)
+#   deltaseek::engine   engine/src/<module> scene, robot, visibility, path, route, generate,
+#                                           replay (yaml-cpp, assimp, OpenSSL private)
+#   deltaseek::study    engine/src/study    reports and figures (nlohmann-json private)
+# Files are picked up by folder, so the layout is the build description. Includes only
+# point down: study -> engine -> kernels.
 set(deltaseek_generated ${PROJECT_BINARY_DIR}/generated)
+configure_file(${PROJECT_SOURCE_DIR}/engine/include/deltaseek/version.h.in
+  ${deltaseek_generated}/include/deltaseek/version.h @ONLY)
+
+function(deltaseek_library target alias)
+  add_library(${target} ${ARGN})
+  add_library(deltaseek::${alias} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${alias}
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+  target_compile_features(${target} PUBLIC cxx_std_20)
+endfunction()
+
+file(GLOB_RECURSE deltaseek_kernels_sources CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/kernels/cpu/*.cpp ${PROJECT_SOURCE_DIR}/kernels/reference/*.cpp)
+deltaseek_library(deltaseek_kernels kernels ${deltaseek_kernels_sources})
+target_include_directories(deltaseek_kernels
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/kernels/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/kernels)
+target_link_libraries(deltaseek_kernels PUBLIC Eigen3::Eigen PRIVATE embree OpenMP::OpenMP_CXX)
+# Eigen aligns fixed-size types (Vector4d, Matrix4d, Isometry3d) to the widest SIMD
+# register the compiler targets: 16 bytes for x86-64's SSE2 baseline, 64 with
+# -march=native on an AVX-512 machine, so a consumer built with other SIMD flags would see
+# other sizes of Element or SensorPose (400 against 512 bytes) and other heap alignment.
+# Pin 16, the baseline, for every target that uses these headers: the library's own layout
+# and code stay as they were and any consumer's flags give the same layout.
+# Eigen's heap allocation follows the compiler's ideal alignment, not the pinned one: with
+# AVX it would over-allocate and free through its own offset, with SSE2 it uses malloc, so
+# a matrix allocated by the library and freed by a user built with -mavx crashes. On 64-bit
+# systems malloc aligns to 16 already: say so, and every side uses malloc and free.
+target_compile_definitions(deltaseek_kernels PUBLIC EIGEN_MAX_ALIGN_BYTES=16)
+if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+  target_compile_definitions(deltaseek_kernels PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+
+set(deltaseek_engine_modules io scene robot visibility path route generate replay)
+set(deltaseek_engine_sources)
+foreach(module ${deltaseek_engine_modules})
+  file(GLOB_RECURSE module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/src/${module}/*.cpp)
+  list(APPEND deltaseek_engine_sources ${module_sources})
+endforeach()
+# The replay report and its figure are study code (they write reports), kept beside replay.
+list(FILTER deltaseek_engine_sources EXCLUDE REGEX "/replay/(replay_report|figure_[a-z_]+)\\.cpp$")
+deltaseek_library(deltaseek_engine engine ${deltaseek_engine_sources})
+target_include_directories(deltaseek_engine
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/engine/include>
+         $<BUILD_INTERFACE:${deltaseek_generated}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/engine/src ${deltaseek_generated})
+target_link_libraries(deltaseek_engine
+  PUBLIC deltaseek_kernels Eigen3::Eigen
+  PRIVATE OpenMP::OpenMP_CXX yaml-cpp assimp::assimp OpenSSL::Crypto)
+
+file(GLOB_RECURSE deltaseek_study_sources CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/engine/src/study/*.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/replay/replay_report.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/replay/figure_*.cpp)
+deltaseek_library(deltaseek_study study ${deltaseek_study_sources})
+target_include_directories(deltaseek_study PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+target_link_libraries(deltaseek_study PUBLIC deltaseek_engine
+  PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+
+# The name the CLI, the tests and the benchmarks link: all three libraries.
+add_library(deltaseek INTERFACE)
+target_link_libraries(deltaseek INTERFACE deltaseek_study deltaseek_engine deltaseek_kernels)
+
+# The git commit, regenerated at every build (only engine/src/io/build_info.cpp reads it).
 add_custom_target(deltaseek_commit
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DOUTPUT=${deltaseek_generated}/build_commit.h
           -P ${PROJECT_SOURCE_DIR}/tools/scripts/build_commit.cmake
   BYPRODUCTS ${deltaseek_generated}/build_commit.h
   COMMENT "")
-add_dependencies(deltaseek deltaseek_commit)
-target_include_directories(deltaseek PRIVATE ${deltaseek_generated})
+add_dependencies(deltaseek_engine deltaseek_commit)
 # The source folder only where it is read, so that the other objects do not depend on
 # where the tree is checked out (compiler caches share them between checkouts).
+# The shipped scenes are found at run time: $DELTASEEK_DATA_DIR, else the installed
+# <prefix>/share/deltaseek relative to the library (or the executable a static library is
+# linked into), else the source tree's scenes/ (the build tree).
+include(GNUInstallDirs)
+set(DELTASEEK_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/deltaseek)
+set(DELTASEEK_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/deltaseek)
+file(RELATIVE_PATH deltaseek_lib_to_data /${CMAKE_INSTALL_LIBDIR} /${DELTASEEK_INSTALL_DATADIR})
 set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/src/scene/scene_bundle_yaml.cpp
-  PROPERTIES COMPILE_DEFINITIONS DELTASEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  PROPERTIES COMPILE_DEFINITIONS
+  "DELTASEEK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";DELTASEEK_LIB_TO_DATA=\"${deltaseek_lib_to_data}\"")
+target_link_libraries(deltaseek_engine PRIVATE ${CMAKE_DL_LIBS})
 
 file(GLOB deltaseek_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/deltaseek/*.cpp)
 add_executable(deltaseek_cli ${deltaseek_cli_sources})
 set_target_properties(deltaseek_cli PROPERTIES OUTPUT_NAME deltaseek)
 target_link_libraries(deltaseek_cli PRIVATE deltaseek CLI11::CLI11 nlohmann_json::nlohmann_json)
+
+# Install: the libraries, the public headers, the CLI, the shipped scenes and the CMake
+# package (find_package(deltaseek 0.2); docs/library.md).
+install(TARGETS deltaseek_kernels deltaseek_engine deltaseek_study EXPORT deltaseekTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS deltaseek_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/deltaseek
+  ${PROJECT_SOURCE_DIR}/kernels/include/deltaseek ${deltaseek_generated}/include/deltaseek
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/hall_b ${PROJECT_SOURCE_DIR}/scenes/robots
+  ${PROJECT_SOURCE_DIR}/scenes/overlays DESTINATION ${DELTASEEK_INSTALL_DATADIR})
+install(EXPORT deltaseekTargets NAMESPACE deltaseek:: DESTINATION ${DELTASEEK_INSTALL_CMAKEDIR})
+include(CMakePackageConfigHelpers)
+if(BUILD_SHARED_LIBS)
+  set(deltaseek_static FALSE)
+else()
+  set(deltaseek_static TRUE)
+endif()
+configure_package_config_file(${PROJECT_SOURCE_DIR}/tools/cmake/deltaseekConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/deltaseekConfig.cmake INSTALL_DESTINATION ${DELTASEEK_INSTALL_CMAKEDIR})
+# 0.x: a minor release may change the API, so 0.2 accepts 0.2.* only.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/deltaseekConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/deltaseekConfig.cmake
+  ${PROJECT_BINARY_DIR}/deltaseekConfigVersion.cmake DESTINATION ${DELTASEEK_INSTALL_CMAKEDIR})
 
 if(DELTASEEK_BUILD_TESTS)
   enable_testing()

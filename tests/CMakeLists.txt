@@ -6,7 +6,7 @@ add_executable(deltaseek_tests ${deltaseek_test_sources} ${CMAKE_CURRENT_SOURCE_
 target_include_directories(deltaseek_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/engine/src ${PROJECT_SOURCE_DIR}/kernels
   ${PROJECT_SOURCE_DIR}/tools/deltaseek)  # the CLI's header-only helpers (progress, text)
-target_link_libraries(deltaseek_tests PRIVATE deltaseek GTest::gtest_main OpenMP::OpenMP_CXX yaml-cpp
+target_link_libraries(deltaseek_tests PRIVATE deltaseek GTest::gtest_main OpenMP::OpenMP_CXX yaml-cpp embree
   nlohmann_json::nlohmann_json)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp PROPERTIES
   COMPILE_DEFINITIONS "DELTASEEK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";DELTASEEK_CLI_PATH=\"$<TARGET_FILE:deltaseek_cli>\"")
@@ -63,3 +63,13 @@ if(DELTASEEK_PYTHON)
             --workers 2 --mem-gb ${campaign_memory} --quiet)
   set_tests_properties(HardeningCampaign.Smoke PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
 endif()
+
+# A project of someone else's against the installed package (tests/consumer): install to a
+# temporary prefix, build with the default flags and with -march=native, run, check the
+# Hall B chassis counts and where the scenes were found; add_subdirectory() configures.
+add_test(NAME Consumer.InstalledPackage
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DCXX=${CMAKE_CXX_COMPILER}
+          -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DCONFIG=$<CONFIG> -DSHARED=${BUILD_SHARED_LIBS}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(Consumer.InstalledPackage PROPERTIES TIMEOUT 300)

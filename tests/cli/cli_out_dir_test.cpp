@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "deltaseek/version.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -50,7 +51,7 @@ TEST(CliOutDir, JsonStartsWithItsProvenance) {
     EXPECT_EQ((++key).key(), "deltaseek");
     EXPECT_EQ((++key).key(), "command");
     EXPECT_EQ((++key).key(), "inputs");
-    EXPECT_EQ(doc["deltaseek"]["version"], DELTASEEK_VERSION);
+    EXPECT_EQ(doc["deltaseek"]["version"], DELTASEEK_VERSION_STRING);
     const auto& files = doc["inputs"]["files"];
     ASSERT_EQ(files.size(), 4u);  // scene.yaml, manifest, scenario, robot
     EXPECT_EQ(files[0]["role"], "scene");
@@ -81,8 +82,9 @@ TEST(CliOutDir, ProvenanceHashChangesWithTheFile) {
 TEST(CliOutDir, VersionNamesCommitAndLibraries) {
     const auto result = test::run_cli("--version");
     ASSERT_EQ(result.status, 0) << result.err;
-    EXPECT_EQ(result.out.rfind(std::string("deltaseek ") + DELTASEEK_VERSION + "\n", 0),
-              0u)
+    EXPECT_EQ(
+        result.out.rfind(std::string("deltaseek ") + DELTASEEK_VERSION_STRING + "\n", 0),
+        0u)
         << result.out;
     EXPECT_NE(result.out.find("\ncommit "), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("Embree 3."), std::string::npos) << result.out;

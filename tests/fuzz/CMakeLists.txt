@@ -6,7 +6,9 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 # Coverage feedback from the loaders, not only from the target files.
-target_compile_options(deltaseek PRIVATE -fsanitize=fuzzer-no-link)
+foreach(library deltaseek_kernels deltaseek_engine deltaseek_study)
+  target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
+endforeach()
 
 # Seed corpora from the shipped files, copied at configure time.
 set(fuzz_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus)

@@ -9,11 +9,11 @@
 #include <Eigen/Core>
 
 #include "deltaseek/change_scoring.h"
+#include "deltaseek/configuration.h"
 #include "deltaseek/drivable_distance.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/scene_bundle.h"
 #include "deltaseek/sensor_poses.h"
-#include "deltaseek/study.h"
 #include "deltaseek/trajectory.h"
 #include "deltaseek/visibility.h"
 

@@ -10,6 +10,7 @@
 
 #include "deltaseek/candidate_poses.h"
 #include "deltaseek/capability.h"
+#include "deltaseek/configuration.h"
 #include "deltaseek/envelope.h"
 #include "deltaseek/greedy_route.h"
 #include "deltaseek/path_statistics.h"
@@ -19,10 +20,6 @@
 #include "deltaseek/scene_bundle.h"
 
 namespace deltaseek {
-
-// Which cameras a route may use (docs/model.md §7).
-enum class Configuration { kChassis, kWrist, kBoth };
-const char* to_string(Configuration configuration);
 
 // Where a route senses: at its stations only (the paper's model), or also along the
 // driven path between them and while turning in place at each station

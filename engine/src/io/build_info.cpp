@@ -5,11 +5,12 @@
 #include "build_commit.h"  // generated at build time: DELTASEEK_COMMIT
 #include "deltaseek/ifc_import.h"
 #include "deltaseek/kernels/occlusion_kernel.h"
+#include "deltaseek/version.h"
 
 namespace deltaseek {
 
 const BuildInfo& build_info() {
-    static const BuildInfo info{DELTASEEK_VERSION, DELTASEEK_COMMIT,
+    static const BuildInfo info{DELTASEEK_VERSION_STRING, DELTASEEK_COMMIT,
                                 kernels::ray_tracer_version(), ifc_reader_version(),
                                 "Eigen " + std::to_string(EIGEN_WORLD_VERSION) + "." +
                                     std::to_string(EIGEN_MAJOR_VERSION) + "." +

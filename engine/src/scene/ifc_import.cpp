@@ -21,6 +21,7 @@
 #include <assimp/Importer.hpp>
 
 #include "deltaseek/error.h"
+#include "deltaseek/version.h"
 #include "scene/class_rgba.h"
 #include "scene/ifc_child_process.h"
 #include "scene/ifc_step_scan.h"
@@ -562,7 +563,7 @@ IfcImportResult import_ifc(const std::string& path, const IfcImportOptions& opti
     }
 
     std::ostringstream notes;
-    notes << "Imported by deltaseek " << DELTASEEK_VERSION << " with assimp "
+    notes << "Imported by deltaseek " << DELTASEEK_VERSION_STRING << " with assimp "
           << aiGetVersionMajor() << "." << aiGetVersionMinor() << "."
           << aiGetVersionPatch() << ". Length unit " << info.length_unit << " = "
           << format_number(info.metres_per_unit, 10) << " m"

@@ -1,5 +1,8 @@
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <filesystem>
+#include <system_error>
 
 #include "deltaseek/manifest.h"
 #include "deltaseek/scene_bundle.h"
@@ -17,12 +20,39 @@ Eigen::Vector2d scene_centre(const Scene& scene) {
                                   : sum / static_cast<double>(scene.elements.size());
 }
 
+// The file this code was loaded from: the shared library, or the executable it is linked
+// into (a static library). Empty when the system cannot tell.
+fs::path own_binary() {
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&shipped_scenes_dir), &info) == 0 ||
+        info.dli_fname == nullptr) {
+        return {};
+    }
+    fs::path binary = info.dli_fname;
+    std::error_code error;
+    if (!binary.is_absolute()) binary = fs::read_symlink("/proc/self/exe", error);
+    return error ? fs::path() : binary;
+}
+
+// <prefix>/share/deltaseek beside <prefix>/lib or <prefix>/bin, when installed.
+std::string installed_data_dir() {
+    const fs::path binary = own_binary();
+    if (binary.empty()) return {};
+    for (const char* relative : {DELTASEEK_LIB_TO_DATA, "../share/deltaseek"}) {
+        const fs::path dir = (binary.parent_path() / relative).lexically_normal();
+        std::error_code error;
+        if (fs::is_directory(dir / "hall_b", error)) return dir.string();
+    }
+    return {};
+}
+
 }  // namespace
 
 std::string shipped_scenes_dir() {
     if (const char* dir = std::getenv("DELTASEEK_DATA_DIR"); dir != nullptr && *dir) {
         return dir;
     }
+    if (std::string dir = installed_data_dir(); !dir.empty()) return dir;
     return std::string(DELTASEEK_SOURCE_DIR) + "/scenes";
 }
 

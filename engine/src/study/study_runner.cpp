@@ -117,18 +117,6 @@ const char* to_string(Sensing sensing) {
     return sensing == Sensing::kContinuous ? "continuous" : "stations";
 }
 
-const char* to_string(Configuration configuration) {
-    switch (configuration) {
-        case Configuration::kChassis:
-            return "chassis";
-        case Configuration::kWrist:
-            return "wrist";
-        case Configuration::kBoth:
-            return "both";
-    }
-    return "unknown";
-}
-
 StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
                       const StudyOptions& options) {
     StudyResult study;

@@ -1,0 +1,17 @@
+#include "deltaseek/configuration.h"
+
+namespace deltaseek {
+
+const char* to_string(Configuration configuration) {
+    switch (configuration) {
+        case Configuration::kChassis:
+            return "chassis";
+        case Configuration::kWrist:
+            return "wrist";
+        case Configuration::kBoth:
+            return "both";
+    }
+    return "unknown";
+}
+
+}  // namespace deltaseek
