@@ -51,7 +51,8 @@ function(deltaseek_library target alias)
   add_library(${target} ${ARGN})
   add_library(deltaseek::${alias} ALIAS ${target})
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME ${alias}
-    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+    VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+    INSTALL_RPATH "$ORIGIN")  # shared: each finds the others beside it when installed
   target_compile_features(${target} PUBLIC cxx_std_20)
 endfunction()
 
@@ -141,6 +142,7 @@ install(TARGETS deltaseek_kernels deltaseek_engine deltaseek_study EXPORT deltas
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set_target_properties(deltaseek_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS deltaseek_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/deltaseek
   ${PROJECT_SOURCE_DIR}/kernels/include/deltaseek ${deltaseek_generated}/include/deltaseek
