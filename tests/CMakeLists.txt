@@ -67,9 +67,13 @@ endif()
 # A project of someone else's against the installed package (tests/consumer): install to a
 # temporary prefix, build with the default flags and with -march=native, run, check the
 # Hall B chassis counts and where the scenes were found; add_subdirectory() configures.
-add_test(NAME Consumer.InstalledPackage
-  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DCXX=${CMAKE_CXX_COMPILER}
-          -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DCONFIG=$<CONFIG> -DSHARED=${BUILD_SHARED_LIBS}
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-set_tests_properties(Consumer.InstalledPackage PROPERTIES TIMEOUT 300)
+# Not in the sanitizer builds (asan preset): a consumer linking their static libraries
+# would need the sanitizer runtimes too; the release build runs it.
+if(NOT DELTASEEK_SANITIZE AND NOT DELTASEEK_FUZZ)
+  add_test(NAME Consumer.InstalledPackage
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -DCXX=${CMAKE_CXX_COMPILER}
+            -DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DCONFIG=$<CONFIG> -DSHARED=${BUILD_SHARED_LIBS}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  set_tests_properties(Consumer.InstalledPackage PROPERTIES TIMEOUT 300)
+endif()
