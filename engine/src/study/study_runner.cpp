@@ -108,25 +108,8 @@ ConfigurationResult score_route(Configuration configuration, RouteResult route,
 
 }  // namespace
 
-bool uses(Configuration configuration, Sensor sensor) {
-    return configuration == Configuration::kBoth ||
-           (configuration == Configuration::kChassis) == (sensor == Sensor::kChassis);
-}
-
 const char* to_string(Sensing sensing) {
     return sensing == Sensing::kContinuous ? "continuous" : "stations";
-}
-
-const char* to_string(Configuration configuration) {
-    switch (configuration) {
-        case Configuration::kChassis:
-            return "chassis";
-        case Configuration::kWrist:
-            return "wrist";
-        case Configuration::kBoth:
-            return "both";
-    }
-    return "unknown";
 }
 
 StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
