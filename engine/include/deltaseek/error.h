@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +21,24 @@ class InputError : public std::runtime_error {
   private:
     std::string file_;
     int line_ = 0;
+    std::string message_;
+};
+
+// A bad argument of a library call, naming the argument and, for an element of an
+// array, its index: what() reads "poses[17]: non-finite translation" (or
+// "budget: must be > 0"). index() is -1 for a whole argument.
+class ArgumentError : public std::invalid_argument {
+  public:
+    ArgumentError(std::string argument, std::int64_t index, const std::string& message);
+    ArgumentError(std::string argument, const std::string& message);
+
+    const std::string& argument() const { return argument_; }
+    std::int64_t index() const { return index_; }
+    const std::string& message() const { return message_; }
+
+  private:
+    std::string argument_;
+    std::int64_t index_ = -1;
     std::string message_;
 };
 

@@ -10,6 +10,13 @@ std::string located(const std::string& file, int line, const std::string& messag
     return where.append(": ").append(message);
 }
 
+std::string named(const std::string& argument, std::int64_t index,
+                  const std::string& message) {
+    std::string where = argument;
+    if (index >= 0) where.append("[").append(std::to_string(index)).append("]");
+    return where.append(": ").append(message);
+}
+
 }  // namespace
 
 InputError::InputError(std::string file, int line, const std::string& message)
@@ -20,5 +27,15 @@ InputError::InputError(std::string file, int line, const std::string& message)
 
 InputError::InputError(std::string file, const std::string& message)
     : InputError(std::move(file), 0, message) {}
+
+ArgumentError::ArgumentError(std::string argument, std::int64_t index,
+                             const std::string& message)
+    : std::invalid_argument(named(argument, index, message)),
+      argument_(std::move(argument)),
+      index_(index),
+      message_(message) {}
+
+ArgumentError::ArgumentError(std::string argument, const std::string& message)
+    : ArgumentError(std::move(argument), -1, message) {}
 
 }  // namespace deltaseek

@@ -1,0 +1,198 @@
+#pragma once
+
+// The scoring backend in one header: load a scene and a robot, build the engine once,
+// then ask it anything a view planner needs. It includes no report, figure or file
+// writer code (those are deltaseek/study_api.h). Units: metres and radians, world
+// frame; camera body frame +x optical axis, +y left, +z up (docs/model.md §3).
+//
+// Every const member is thread-safe: call one Engine from many threads at once.
+// Bad arguments throw ArgumentError naming the argument and the index
+// ("poses[17]: non-finite translation"); bad files throw InputError
+// ("FILE:LINE: message"). Expected outcomes of a query (an unreachable goal, a
+// planner that finds nothing affordable) are values, not exceptions.
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "deltaseek/candidate_poses.h"
+#include "deltaseek/change_scoring.h"
+#include "deltaseek/configuration.h"
+#include "deltaseek/drivable_distance.h"
+#include "deltaseek/envelope.h"
+#include "deltaseek/error.h"
+#include "deltaseek/greedy_route.h"
+#include "deltaseek/occupancy_grid.h"
+#include "deltaseek/pose_set.h"
+#include "deltaseek/robot.h"
+#include "deltaseek/scene_bundle.h"
+#include "deltaseek/sensor_poses.h"
+#include "deltaseek/version.h"
+
+namespace deltaseek {
+
+// How a flat array of doubles holds camera poses (world_from_camera).
+enum class PoseLayout {
+    // 16 doubles per pose: a 4 x 4 homogeneous matrix, row-major (numpy's (N, 4, 4)
+    // C order). The last row must be 0 0 0 1, the rotation orthonormal.
+    kMatrix4x4,
+    // 7 doubles per pose: x y z qx qy qz qw (scalar last, as ROS and SciPy). The
+    // quaternion must have unit norm within kUnitQuaternionTolerance; it is normalised.
+    kPositionQuaternion,
+};
+const char* to_string(PoseLayout layout);
+int values_per_pose(PoseLayout layout);  // 16 or 7
+
+// A rotation is accepted when max |R^T R - I| <= this; a quaternion when
+// | |q| - 1 | <= kUnitQuaternionTolerance.
+inline constexpr double kOrthonormalTolerance = 1e-6;
+inline constexpr double kUnitQuaternionTolerance = 1e-4;
+
+// A non-owning view of camera poses in one of the layouts above. `values` holds
+// count * values_per_pose(layout) doubles.
+struct PoseArray {
+    std::span<const double> values;
+    PoseLayout layout = PoseLayout::kMatrix4x4;
+
+    std::size_t count() const;  // values.size() / values_per_pose(layout)
+};
+
+// Reads and checks every pose of `poses`. Throws ArgumentError naming `argument` and
+// the pose index: "poses[17]: non-finite translation", "poses[3]: rotation is not
+// orthonormal (max |R^T R - I| = 0.02)", "poses: 30 values is not a whole number of
+// 7-value poses".
+std::vector<Eigen::Isometry3d> read_poses(const PoseArray& poses,
+                                          const std::string& argument = "poses");
+
+// Checks camera poses given as isometries, as read_poses() does.
+void check_poses(std::span<const Eigen::Isometry3d> poses,
+                 const std::string& argument = "poses");
+
+// How an Engine is built. Defaults give the paper's model (docs/model.md).
+struct EngineOptions {
+    int threads = 1;                      // kernel threads per scoring call (>= 1)
+    std::string camera = "paper";         // a camera preset of the robot
+    double spacing = 1.0;                 // candidate grid step, metres
+    int yaws = 4;                         // candidate headings per position
+    OccupancyGridOptions grid;            // drivable-distance grid (inflation: robot's)
+    DrivableDistanceOptions distance;     // snap radius, field cache
+};
+
+// One scored distance field: the drivable distance from a source to every grid cell,
+// metres, row-major (rows x cols), +infinity where no path exists.
+struct DistanceField {
+    Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // centre of cell (0, 0)
+    double resolution = 0.0;                           // cell pitch, metres
+    int rows = 0;
+    int cols = 0;
+    Eigen::Vector2d source = Eigen::Vector2d::Zero();  // the query point
+    double snap = 0.0;  // metres from the query point to the cell driving starts in
+    std::vector<double> metres;  // rows * cols
+};
+
+// A planned route and what it cost, over the engine's candidate viewpoints.
+struct PlannedRoute {
+    std::string planner;  // "deviation-seeking"
+    Configuration configuration = Configuration::kChassis;
+    RouteResult route;               // stations (viewpoint indices), budget used
+    std::vector<DrivenPath> legs;    // legs[i] ends at station i
+    std::vector<Eigen::Vector2d> station_xy;
+};
+
+struct PlanOptions {
+    std::string planner = "deviation-seeking";  // the paper's greedy planner
+    Configuration configuration = Configuration::kChassis;
+    std::optional<Eigen::Vector2d> start;  // default: the scene's start
+    std::optional<double> budget;          // metres; default: the scene's budget
+    RouteOptions route;                    // prior, gain floor, ramp (budget: above)
+};
+
+// A scene with its changes and a robot, ready to score. Build once, query often.
+class Engine {
+  public:
+    // A scene folder (DIR/scene.yaml) and its robot; `robot` overrides the folder's.
+    static Engine from_scene_folder(const std::string& dir, const std::string& robot = "",
+                                    EngineOptions options = {});
+    // A manifest and a scenario ("" for none); `robot` "" is the shipped robot.
+    static Engine from_files(const std::string& manifest, const std::string& scenario,
+                             const std::string& robot = "", EngineOptions options = {});
+    // Scenes and robots already in memory.
+    Engine(SceneBundle bundle, Robot robot, EngineOptions options = {});
+
+    ~Engine();
+    Engine(Engine&&) noexcept;
+    Engine& operator=(Engine&&) noexcept;
+
+    const SceneBundle& bundle() const;
+    const Robot& robot() const;
+    const EngineOptions& options() const;
+    const CameraIntrinsics& camera() const;  // the preset EngineOptions::camera names
+    // Change ids in scenario order: the rows of score_changes().
+    std::vector<std::string> change_ids() const;
+    // Element ids of the actual scene (what score_elements() accepts), scene order.
+    std::vector<std::string> element_ids() const;
+
+    // Exact evidence of every change (rows, scenario order) from every pose (columns):
+    // visible samples and samples in all; V = visible / total, admissible when
+    // 20 * visible >= total (docs/model.md §5).
+    EvidenceCounts score_changes(const PoseArray& poses) const;
+    EvidenceCounts score_changes(std::span<const Eigen::Isometry3d> poses) const;
+
+    // The same for elements of the actual scene by id, each as its own target with
+    // itself left out of the occluders (a box never hides itself). ArgumentError
+    // "elements[2]: no element 'wall_9' in the actual scene".
+    EvidenceCounts score_elements(std::span<const std::string> elements,
+                                  const PoseArray& poses) const;
+    EvidenceCounts score_elements(std::span<const std::string> elements,
+                                  std::span<const Eigen::Isometry3d> poses) const;
+
+    // The candidate sensor poses of the scene (grid, room, start and yaws of the
+    // options): base poses, viewpoints, chassis and wrist camera poses. Built once.
+    const PoseSet& candidate_poses() const;
+    // The vertical envelope of both cameras over this scene (docs/model.md §8).
+    const EnvelopeReport& envelope() const;
+
+    // Drivable distance around the nominal scene's obstacles (docs/model.md §6):
+    // nullopt when no path exists or a point is farther than the snap radius from
+    // every free cell.
+    std::optional<double> distance(const Eigen::Vector2d& from,
+                                   const Eigen::Vector2d& to) const;
+    std::vector<std::optional<double>> distances(
+        const Eigen::Vector2d& from, std::span<const Eigen::Vector2d> to) const;
+    // The whole field from `from`; nullopt when `from` is off every free cell.
+    std::optional<DistanceField> distance_field(const Eigen::Vector2d& from) const;
+    std::optional<DrivenPath> driven_path(const Eigen::Vector2d& from,
+                                          const Eigen::Vector2d& to) const;
+    const OccupancyGrid& grid() const;
+
+    // Plans a route over candidate_poses() with the named planner, scoring with the
+    // nominal scene's changes as the planner's model. ArgumentError for an unknown
+    // planner ("planner: unknown 'foo' (known: deviation-seeking)").
+    PlannedRoute plan_route(const PlanOptions& options = {}) const;
+    // The same over any viewpoints and any planner model: visibility(e, i) is the V
+    // the planner assumes of target e from viewpoint i, viewpoint_xy[i] where it is
+    // (options.configuration is not read). ArgumentError when the sizes disagree or a
+    // value is not finite.
+    PlannedRoute plan_route(const Eigen::MatrixXd& visibility,
+                            std::span<const Eigen::Vector2d> viewpoint_xy,
+                            const PlanOptions& options = {}) const;
+    // V of every nominal element (rows, scene order) from every candidate viewpoint
+    // (columns) for a configuration: what plan_route() assumes. Built once per
+    // configuration.
+    const Eigen::MatrixXd& planner_visibility(Configuration configuration) const;
+    // The planners plan_route() knows, by name.
+    static std::vector<std::string> planners();
+
+  private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace deltaseek
