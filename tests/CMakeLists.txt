@@ -77,3 +77,10 @@ if(NOT DELTASEEK_SANITIZE AND NOT DELTASEEK_FUZZ)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
   set_tests_properties(Consumer.InstalledPackage PROPERTIES TIMEOUT 300)
 endif()
+
+# The facade header stays free of report and writer code (tests/core/check_core_includes.cmake).
+add_test(NAME Core.HeaderIncludesNoReportCode
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+          "-DINCLUDES=${PROJECT_SOURCE_DIR}/engine/include;${PROJECT_SOURCE_DIR}/kernels/include;${PROJECT_BINARY_DIR}/generated/include;${EIGEN3_INCLUDE_DIR}"
+          -DHEADER=${PROJECT_SOURCE_DIR}/engine/include/deltaseek/core.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_core_includes.cmake)

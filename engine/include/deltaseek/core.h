@@ -77,16 +77,17 @@ void check_poses(std::span<const Eigen::Isometry3d> poses,
 
 // How an Engine is built. Defaults give the paper's model (docs/model.md).
 struct EngineOptions {
-    int threads = 1;                      // kernel threads per scoring call (>= 1)
-    std::string camera = "paper";         // a camera preset of the robot
-    double spacing = 1.0;                 // candidate grid step, metres
-    int yaws = 4;                         // candidate headings per position
-    OccupancyGridOptions grid;            // drivable-distance grid (inflation: robot's)
-    DrivableDistanceOptions distance;     // snap radius, field cache
+    int threads = 1;                   // kernel threads per scoring call (>= 1)
+    std::string camera = "paper";      // a camera preset of the robot
+    double spacing = 1.0;              // candidate grid step, metres
+    int yaws = 4;                      // candidate headings per position
+    OccupancyGridOptions grid;         // drivable-distance grid (inflation: robot's)
+    DrivableDistanceOptions distance;  // snap radius, field cache
 };
 
 // One scored distance field: the drivable distance from a source to every grid cell,
-// metres, row-major (rows x cols), +infinity where no path exists.
+// metres from the cell driving starts in (add `snap` for the query point), row-major
+// (rows x cols), +infinity at occupied and unreachable cells.
 struct DistanceField {
     Eigen::Vector2d origin = Eigen::Vector2d::Zero();  // centre of cell (0, 0)
     double resolution = 0.0;                           // cell pitch, metres
@@ -94,15 +95,16 @@ struct DistanceField {
     int cols = 0;
     Eigen::Vector2d source = Eigen::Vector2d::Zero();  // the query point
     double snap = 0.0;  // metres from the query point to the cell driving starts in
-    std::vector<double> metres;  // rows * cols
+    // rows * cols, shared with the engine's field cache (no copy).
+    std::shared_ptr<const std::vector<double>> metres;
 };
 
 // A planned route and what it cost, over the engine's candidate viewpoints.
 struct PlannedRoute {
     std::string planner;  // "deviation-seeking"
     Configuration configuration = Configuration::kChassis;
-    RouteResult route;               // stations (viewpoint indices), budget used
-    std::vector<DrivenPath> legs;    // legs[i] ends at station i
+    RouteResult route;             // stations (viewpoint indices), budget used
+    std::vector<DrivenPath> legs;  // legs[i] ends at station i
     std::vector<Eigen::Vector2d> station_xy;
 };
 

@@ -4,6 +4,7 @@
 
 #include "deltaseek/drivable_distance.h"
 #include "deltaseek/occupancy_grid.h"
+#include "deltaseek/planner_visibility.h"
 #include "deltaseek/study.h"
 #include "study/continuous_sensing.h"
 
@@ -19,42 +20,6 @@ std::optional<double> median(std::vector<double> values) {
     std::sort(values.begin(), values.end());
     const std::size_t n = values.size();
     return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-// What the planner knows: V of every nominal element from every viewpoint, per camera
-// (docs/model.md §7), on the nominal model only.
-struct PlannerVisibility {
-    Eigen::MatrixXd chassis;  // elements x viewpoints
-    Eigen::MatrixXd wrist;
-};
-
-PlannerVisibility planner_visibility(const SceneBundle& bundle, const PoseSet& poses,
-                                     const StudyOptions& options) {
-    const VisibilityEngine nominal(bundle.nominal, options.visibility);
-    std::vector<kernels::TargetSamples> targets;
-    for (int e = 0; e < nominal.element_count(); ++e)
-        targets.push_back(nominal.element_samples(e));
-    const kernels::CameraModel camera = camera_model(options.camera);
-    const kernels::CountMatrix chassis =
-        nominal.visible_samples(targets, poses.cameras(Sensor::kChassis), camera);
-    const kernels::CountMatrix wrist =
-        nominal.visible_samples(targets, poses.cameras(Sensor::kWrist), camera);
-
-    PlannerVisibility v;
-    const int elements = static_cast<int>(targets.size());
-    const int viewpoints = static_cast<int>(poses.viewpoints.size());
-    v.chassis = Eigen::MatrixXd::Zero(elements, viewpoints);
-    v.wrist = Eigen::MatrixXd::Zero(elements, viewpoints);
-    for (int i = 0; i < viewpoints; ++i) {
-        const int chassis_column = poses.column(Sensor::kChassis, i);
-        const int wrist_column = poses.column(Sensor::kWrist, i);
-        for (int e = 0; e < elements; ++e) {
-            const double total = static_cast<double>(targets[e].points.size());
-            v.chassis(e, i) = chassis(e, chassis_column) / total;
-            if (wrist_column >= 0) v.wrist(e, i) = wrist(e, wrist_column) / total;
-        }
-    }
-    return v;
 }
 
 // Replays the route's stations against the actual scene (docs/model.md §7):
@@ -167,14 +132,11 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
 
     say(options, "planner visibility over the nominal model: " +
                      std::to_string(study.poses.viewpoints.size()) + " viewpoints");
-    const PlannerVisibility planner = planner_visibility(bundle, study.poses, options);
+    const PlannerVisibility planner = planner_visibility(
+        bundle.nominal, study.poses, options.camera, options.visibility);
     const std::vector<Eigen::Vector2d> viewpoint_xy = study.poses.viewpoint_xy();
     for (const Configuration configuration : options.configurations) {
-        const Eigen::MatrixXd v =
-            configuration == Configuration::kChassis ? planner.chassis
-            : configuration == Configuration::kWrist
-                ? planner.wrist
-                : Eigen::MatrixXd(planner.chassis.cwiseMax(planner.wrist));
+        const Eigen::MatrixXd v = planner.of(configuration);
         RouteResult route =
             plan_greedy_route(v, viewpoint_xy, study.start, distance, options.route);
         say(options, std::string("route ") + to_string(configuration) + ": " +

@@ -1,0 +1,280 @@
+#include <cmath>
+#include <map>
+#include <mutex>
+
+#include "deltaseek/core.h"
+#include "deltaseek/planner_visibility.h"
+#include "deltaseek/route_paths.h"
+
+namespace deltaseek {
+namespace {
+
+constexpr const char* kDeviationSeeking = "deviation-seeking";
+
+CandidateOptions candidate_options(const SceneBundle& bundle, const Robot& robot,
+                                   const EngineOptions& options) {
+    CandidateOptions candidates;
+    candidates.spacing = options.spacing;
+    candidates.yaws = options.yaws;
+    candidates.inflation = robot.circumscribed_radius;
+    candidates.room = bundle.defaults.room;
+    if (bundle.defaults.start) candidates.start_hint = *bundle.defaults.start;
+    return candidates;
+}
+
+void check_options(const EngineOptions& options) {
+    if (options.threads < 1) throw ArgumentError("threads", "must be >= 1");
+    if (!(options.spacing > 0.0) || !std::isfinite(options.spacing)) {
+        throw ArgumentError("spacing", "must be a finite number > 0");
+    }
+    if (options.yaws < 1) throw ArgumentError("yaws", "must be >= 1");
+}
+
+OccupancyGrid occupancy(const SceneBundle& bundle, const Robot& robot,
+                        OccupancyGridOptions options) {
+    options.inflation = robot.circumscribed_radius;
+    return OccupancyGrid(bundle.nominal, options);
+}
+
+void check_point(const Eigen::Vector2d& xy, const std::string& argument,
+                 std::int64_t index = -1) {
+    if (!xy.allFinite()) throw ArgumentError(argument, index, "non-finite coordinates");
+}
+
+}  // namespace
+
+struct Engine::Impl {
+    Impl(SceneBundle bundle_in, Robot robot_in, EngineOptions options_in)
+        : bundle(std::move(bundle_in)),
+          robot(std::move(robot_in)),
+          options((check_options(options_in), std::move(options_in))),
+          camera(camera_preset(robot, options.camera)),
+          scorer(bundle, VisibilityOptions{.threads = options.threads}),
+          poses(build_pose_set(
+              generate_candidates(bundle.nominal,
+                                  candidate_options(bundle, robot, options)),
+              robot)),
+          distance(occupancy(bundle, robot, options.grid), options.distance) {
+        for (std::size_t i = 0; i < bundle.actual.elements.size(); ++i) {
+            element_index.emplace(bundle.actual.elements[i].id, static_cast<int>(i));
+        }
+    }
+
+    SceneBundle bundle;
+    Robot robot;
+    EngineOptions options;
+    CameraIntrinsics camera;
+    ChangeScorer scorer;  // the actual scene's engine and the change evidence
+    std::map<std::string, int> element_index;
+    PoseSet poses;
+    DrivableDistance distance;
+
+    // Built on first use; std::call_once keeps the const queries thread-safe.
+    mutable std::once_flag envelope_once;
+    mutable EnvelopeReport envelope;
+    mutable std::once_flag planner_once;
+    mutable Eigen::MatrixXd planner[3];  // by Configuration
+
+    const Eigen::MatrixXd& planner_matrix(Configuration configuration) const {
+        std::call_once(planner_once, [this] {
+            const PlannerVisibility v = deltaseek::planner_visibility(
+                bundle.nominal, poses, camera, {.threads = options.threads});
+            for (const Configuration c :
+                 {Configuration::kChassis, Configuration::kWrist, Configuration::kBoth})
+                planner[static_cast<int>(c)] = v.of(c);
+        });
+        return planner[static_cast<int>(configuration)];
+    }
+
+    EvidenceCounts score(const std::vector<ChangeEvidence>& evidence,
+                         std::span<const Eigen::Isometry3d> cameras) const {
+        if (cameras.empty()) {
+            const auto rows = static_cast<Eigen::Index>(evidence.size());
+            return {Eigen::MatrixXi(rows, 0), Eigen::MatrixXi(rows, 0)};
+        }
+        return score_evidence(evidence, scorer.engine(), cameras, camera_model(camera));
+    }
+
+    std::vector<ChangeEvidence> element_evidence(
+        std::span<const std::string> elements) const {
+        std::vector<ChangeEvidence> evidence;
+        evidence.reserve(elements.size());
+        for (std::size_t i = 0; i < elements.size(); ++i) {
+            const auto found = element_index.find(elements[i]);
+            if (found == element_index.end()) {
+                throw ArgumentError(
+                    "elements", static_cast<std::int64_t>(i),
+                    "no element '" + elements[i] + "' in the actual scene");
+            }
+            evidence.push_back(
+                {elements[i], {scorer.engine().element_samples(found->second)}});
+        }
+        return evidence;
+    }
+};
+
+Engine Engine::from_scene_folder(const std::string& dir, const std::string& robot,
+                                 EngineOptions options) {
+    SceneBundle bundle = load_scene_folder(dir);
+    std::string robot_path = robot;
+    if (robot_path.empty()) robot_path = bundle.robot_path;
+    if (robot_path.empty()) robot_path = default_robot_path();
+    return Engine(std::move(bundle), load_robot(robot_path), std::move(options));
+}
+
+Engine Engine::from_files(const std::string& manifest, const std::string& scenario,
+                          const std::string& robot, EngineOptions options) {
+    return Engine(load_scene_files(manifest, scenario),
+                  load_robot(robot.empty() ? default_robot_path() : robot),
+                  std::move(options));
+}
+
+Engine::Engine(SceneBundle bundle, Robot robot, EngineOptions options)
+    : impl_(std::make_unique<Impl>(std::move(bundle), std::move(robot),
+                                   std::move(options))) {}
+
+Engine::~Engine() = default;
+Engine::Engine(Engine&&) noexcept = default;
+Engine& Engine::operator=(Engine&&) noexcept = default;
+
+const SceneBundle& Engine::bundle() const { return impl_->bundle; }
+const Robot& Engine::robot() const { return impl_->robot; }
+const EngineOptions& Engine::options() const { return impl_->options; }
+const CameraIntrinsics& Engine::camera() const { return impl_->camera; }
+
+std::vector<std::string> Engine::change_ids() const {
+    std::vector<std::string> ids;
+    for (const ChangeEvidence& e : impl_->scorer.evidence()) ids.push_back(e.change_id);
+    return ids;
+}
+
+std::vector<std::string> Engine::element_ids() const {
+    std::vector<std::string> ids;
+    for (const Element& e : impl_->bundle.actual.elements) ids.push_back(e.id);
+    return ids;
+}
+
+EvidenceCounts Engine::score_changes(const PoseArray& poses) const {
+    const std::vector<Eigen::Isometry3d> cameras = read_poses(poses);
+    return impl_->score(impl_->scorer.evidence(), cameras);
+}
+
+EvidenceCounts Engine::score_changes(std::span<const Eigen::Isometry3d> poses) const {
+    check_poses(poses);
+    return impl_->score(impl_->scorer.evidence(), poses);
+}
+
+EvidenceCounts Engine::score_elements(std::span<const std::string> elements,
+                                      const PoseArray& poses) const {
+    const std::vector<ChangeEvidence> evidence = impl_->element_evidence(elements);
+    const std::vector<Eigen::Isometry3d> cameras = read_poses(poses);
+    return impl_->score(evidence, cameras);
+}
+
+EvidenceCounts Engine::score_elements(std::span<const std::string> elements,
+                                      std::span<const Eigen::Isometry3d> poses) const {
+    const std::vector<ChangeEvidence> evidence = impl_->element_evidence(elements);
+    check_poses(poses);
+    return impl_->score(evidence, poses);
+}
+
+const PoseSet& Engine::candidate_poses() const { return impl_->poses; }
+
+const EnvelopeReport& Engine::envelope() const {
+    std::call_once(impl_->envelope_once, [this] {
+        impl_->envelope = vertical_envelope(
+            impl_->robot, impl_->camera, &impl_->bundle.nominal, &impl_->bundle.scenario);
+    });
+    return impl_->envelope;
+}
+
+std::optional<double> Engine::distance(const Eigen::Vector2d& from,
+                                       const Eigen::Vector2d& to) const {
+    check_point(from, "from");
+    check_point(to, "to");
+    return impl_->distance.distance(from, to);
+}
+
+std::vector<std::optional<double>> Engine::distances(
+    const Eigen::Vector2d& from, std::span<const Eigen::Vector2d> to) const {
+    check_point(from, "from");
+    for (std::size_t i = 0; i < to.size(); ++i)
+        check_point(to[i], "to", static_cast<std::int64_t>(i));
+    return impl_->distance.distances_from(from, to);
+}
+
+std::optional<DistanceField> Engine::distance_field(const Eigen::Vector2d& from) const {
+    check_point(from, "from");
+    const std::optional<GridLocation> source = impl_->distance.locate(from);
+    if (!source) return std::nullopt;
+    const OccupancyGrid& grid = impl_->distance.grid();
+    DistanceField field;
+    field.origin = grid.origin();
+    field.resolution = grid.resolution();
+    field.rows = grid.rows();
+    field.cols = grid.cols();
+    field.source = from;
+    field.snap = source->snap;
+    field.metres = impl_->distance.field(source->free_cell);
+    return field;
+}
+
+std::optional<DrivenPath> Engine::driven_path(const Eigen::Vector2d& from,
+                                              const Eigen::Vector2d& to) const {
+    check_point(from, "from");
+    check_point(to, "to");
+    return impl_->distance.path(from, to);
+}
+
+const OccupancyGrid& Engine::grid() const { return impl_->distance.grid(); }
+
+const Eigen::MatrixXd& Engine::planner_visibility(Configuration configuration) const {
+    return impl_->planner_matrix(configuration);
+}
+
+std::vector<std::string> Engine::planners() { return {kDeviationSeeking}; }
+
+PlannedRoute Engine::plan_route(const PlanOptions& options) const {
+    const std::vector<Eigen::Vector2d> viewpoint_xy = impl_->poses.viewpoint_xy();
+    return plan_route(impl_->planner_matrix(options.configuration), viewpoint_xy,
+                      options);
+}
+
+PlannedRoute Engine::plan_route(const Eigen::MatrixXd& visibility,
+                                std::span<const Eigen::Vector2d> viewpoint_xy,
+                                const PlanOptions& options) const {
+    if (options.planner != kDeviationSeeking) {
+        std::string known;
+        for (const std::string& name : planners())
+            known += (known.empty() ? "" : ", ") + name;
+        throw ArgumentError("planner",
+                            "unknown '" + options.planner + "' (known: " + known + ")");
+    }
+    if (visibility.cols() != static_cast<Eigen::Index>(viewpoint_xy.size())) {
+        throw ArgumentError("visibility",
+                            std::to_string(visibility.cols()) + " columns for " +
+                                std::to_string(viewpoint_xy.size()) + " viewpoints");
+    }
+    if (!visibility.allFinite()) throw ArgumentError("visibility", "non-finite value");
+    for (std::size_t i = 0; i < viewpoint_xy.size(); ++i)
+        check_point(viewpoint_xy[i], "viewpoint_xy", static_cast<std::int64_t>(i));
+    RouteOptions route = options.route;
+    route.budget = options.budget.value_or(impl_->bundle.defaults.budget);
+    if (!(route.budget > 0.0) || !std::isfinite(route.budget)) {
+        throw ArgumentError("budget", "must be a finite number > 0");
+    }
+    const Eigen::Vector2d start = options.start.value_or(impl_->poses.candidates.start());
+    check_point(start, "start");
+
+    PlannedRoute planned;
+    planned.planner = options.planner;
+    planned.configuration = options.configuration;
+    planned.route =
+        plan_greedy_route(visibility, viewpoint_xy, start, impl_->distance, route);
+    planned.legs = driven_legs(planned.route, viewpoint_xy, start, impl_->distance);
+    for (const RouteStation& station : planned.route.stations)
+        planned.station_xy.push_back(viewpoint_xy[station.viewpoint]);
+    return planned;
+}
+
+}  // namespace deltaseek
