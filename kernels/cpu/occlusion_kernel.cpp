@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <new>
@@ -72,6 +73,18 @@ struct ThreadScratch {
 
 }  // namespace
 
+struct PreparedTargetSet::Impl {
+    cpu::PreparedTargets prepared;
+    int max_excluded = -1;  // the largest excluded_geometry of the targets
+};
+
+PreparedTargetSet::PreparedTargetSet(std::unique_ptr<Impl> impl) noexcept
+    : impl_(std::move(impl)) {}
+PreparedTargetSet::~PreparedTargetSet() = default;
+std::size_t PreparedTargetSet::size() const noexcept {
+    return impl_->prepared.targets.size();
+}
+
 struct OcclusionKernel::Impl {
     KernelOptions options;
     int geometry_count = 0;
@@ -135,20 +148,51 @@ KernelStatus OcclusionKernel::create(const OccluderScene& scene,
     }
 }
 
+KernelStatus OcclusionKernel::prepare(
+    std::span<const TargetSamples> targets,
+    std::shared_ptr<const PreparedTargetSet>* out) const noexcept {
+    if (out == nullptr ||
+        targets.size() >
+            static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
+        return KernelStatus::kInvalidArgument;
+    }
+    int max_excluded = -1;
+    for (const TargetSamples& t : targets) {
+        if (!is_valid_target(t, impl_->geometry_count))
+            return KernelStatus::kInvalidArgument;
+        max_excluded = std::max(max_excluded, t.excluded_geometry);
+    }
+    try {
+        auto impl = std::make_unique<PreparedTargetSet::Impl>();
+        impl->prepared = cpu::prepare_targets(targets);
+        impl->max_excluded = max_excluded;
+        out->reset(new PreparedTargetSet(std::move(impl)));
+        return KernelStatus::kOk;
+    } catch (const std::bad_alloc&) {
+        return KernelStatus::kOutOfMemory;
+    }
+}
+
 KernelStatus OcclusionKernel::count_visible(
     std::span<const TargetSamples> targets,
     std::span<const Eigen::Isometry3d> world_from_camera, const CameraModel& camera,
     CountMatrix* out, KernelStats* stats) const noexcept {
+    std::shared_ptr<const PreparedTargetSet> prepared;
+    if (const KernelStatus status = prepare(targets, &prepared);
+        status != KernelStatus::kOk)
+        return status;
+    return count_visible(*prepared, world_from_camera, camera, out, stats);
+}
+
+KernelStatus OcclusionKernel::count_visible(
+    const PreparedTargetSet& targets,
+    std::span<const Eigen::Isometry3d> world_from_camera, const CameraModel& camera,
+    CountMatrix* out, KernelStats* stats) const noexcept {
     if (out == nullptr || !is_valid_camera_model(camera) ||
-        targets.size() >
-            static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max()) ||
+        targets.impl_->max_excluded >= impl_->geometry_count ||
         world_from_camera.size() >
             static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
         return KernelStatus::kInvalidArgument;
-    }
-    for (const TargetSamples& t : targets) {
-        if (!is_valid_target(t, impl_->geometry_count))
-            return KernelStatus::kInvalidArgument;
     }
     for (const Eigen::Isometry3d& pose : world_from_camera) {
         if (!pose.matrix().allFinite() || !is_rotation(pose.linear())) {
@@ -156,14 +200,14 @@ KernelStatus OcclusionKernel::count_visible(
         }
     }
 
-    const int threads = impl_->options.threads;
     const auto camera_count = static_cast<std::int64_t>(world_from_camera.size());
-    cpu::PreparedTargets prepared;
+    // One camera is one thread's work: no team to start for it.
+    const int threads = camera_count > 1 ? impl_->options.threads : 1;
+    const cpu::PreparedTargets& prepared = targets.impl_->prepared;
     CountMatrix counts;
     std::vector<ThreadScratch> scratch;
     try {
-        prepared = cpu::prepare_targets(targets);
-        counts = CountMatrix::Zero(static_cast<Eigen::Index>(targets.size()),
+        counts = CountMatrix::Zero(static_cast<Eigen::Index>(prepared.targets.size()),
                                    static_cast<Eigen::Index>(camera_count));
         scratch.resize(threads);
         for (ThreadScratch& s : scratch) {
@@ -178,18 +222,24 @@ KernelStatus OcclusionKernel::count_visible(
     // so the result does not depend on the thread count or schedule. Nothing in the
     // region allocates or throws.
     const Impl& impl = *impl_;
+    const auto count_camera = [&](std::int64_t p, ThreadScratch& s) {
+        const Eigen::Isometry3d& pose = world_from_camera[p];
+        cpu::cull_camera(prepared, cpu::make_frustum(pose, camera), &s.survivors,
+                         &s.counters);
+        impl.trace(pose.translation(), s.survivors, s.occluded.data());
+        for (std::int32_t i = 0; i < s.survivors.count; ++i) {
+            counts(s.survivors.target[i], p) += s.occluded[i] == 0 ? 1 : 0;
+        }
+    };
+    if (threads == 1) {
+        // No OpenMP team at all: a one-pose call (a planner's loop) pays nothing for it.
+        for (std::int64_t p = 0; p < camera_count; ++p) count_camera(p, scratch[0]);
+    } else {
 #pragma omp parallel num_threads(threads)
-    {
-        ThreadScratch& s = scratch[omp_get_thread_num()];
+        {
+            ThreadScratch& s = scratch[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 16) nowait
-        for (std::int64_t p = 0; p < camera_count; ++p) {
-            const Eigen::Isometry3d& pose = world_from_camera[p];
-            cpu::cull_camera(prepared, cpu::make_frustum(pose, camera), &s.survivors,
-                             &s.counters);
-            impl.trace(pose.translation(), s.survivors, s.occluded.data());
-            for (std::int32_t i = 0; i < s.survivors.count; ++i) {
-                counts(s.survivors.target[i], p) += s.occluded[i] == 0 ? 1 : 0;
-            }
+            for (std::int64_t p = 0; p < camera_count; ++p) count_camera(p, s);
         }
     }
 

@@ -302,6 +302,49 @@ TEST(OcclusionKernelTest, CountsAreIdenticalAtAnyThreadCount) {
     }
 }
 
+// Prepared once, scored per pose: the same counts as one batch, at any thread count,
+// and a set is refused by a kernel whose geometry ids do not cover its exclusions.
+TEST(OcclusionKernelTest, PreparedTargetsCountAsTheBatch) {
+    std::mt19937 rng(11);
+    const OccluderScene scene = kernel_testing::random_box_scene(rng, 12);
+    const std::vector<TargetSamples> targets = box_targets(scene);
+    const std::vector<Eigen::Isometry3d> poses = kernel_testing::random_poses(rng, 40);
+    for (Backend backend : kBackends) {
+        for (int threads : {1, 2}) {
+            const auto kernel = make_kernel(scene, backend, threads);
+            std::shared_ptr<const PreparedTargetSet> prepared;
+            ASSERT_EQ(kernel->prepare(targets, &prepared), KernelStatus::kOk);
+            ASSERT_EQ(prepared->size(), targets.size());
+            const CountMatrix batch = count(*kernel, targets, poses);
+            EXPECT_GT(batch.sum(), 20);
+            CountMatrix all;
+            ASSERT_EQ(kernel->count_visible(*prepared, poses, CameraModel{}, &all),
+                      KernelStatus::kOk);
+            EXPECT_EQ(all, batch);
+            for (std::size_t p = 0; p < poses.size(); ++p) {
+                CountMatrix one;
+                ASSERT_EQ(kernel->count_visible(*prepared, std::span(&poses[p], 1),
+                                                CameraModel{}, &one),
+                          KernelStatus::kOk);
+                EXPECT_EQ(one.col(0), batch.col(static_cast<Eigen::Index>(p)));
+            }
+        }
+    }
+    const auto kernel = make_kernel(scene, Backend::kEmbree);
+    std::shared_ptr<const PreparedTargetSet> prepared;
+    ASSERT_EQ(kernel->prepare(targets, &prepared), KernelStatus::kOk);
+    OccluderScene smaller;
+    smaller.boxes.push_back(scene.boxes.front());
+    CountMatrix counts;
+    EXPECT_EQ(make_kernel(smaller, Backend::kEmbree)
+                  ->count_visible(*prepared, poses, CameraModel{}, &counts),
+              KernelStatus::kInvalidArgument);
+    std::vector<TargetSamples> bad = targets;
+    bad[1].normals.pop_back();
+    EXPECT_EQ(kernel->prepare(bad, &prepared), KernelStatus::kInvalidArgument);
+    EXPECT_EQ(kernel->prepare(targets, nullptr), KernelStatus::kInvalidArgument);
+}
+
 TEST(OcclusionKernelTest, BadInputIsInvalidArgument) {
     OccluderScene scene;
     scene.boxes.push_back(make_box({3, 0, 0}, {1, 1, 1}));

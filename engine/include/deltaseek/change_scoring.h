@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -62,7 +63,9 @@ EvidenceCounts score_evidence(const std::vector<ChangeEvidence>& evidence,
                               kernels::KernelStats* stats = nullptr);
 
 // A scene's changes, ready to score from any camera poses: the actual scene's engine
-// and the change evidence, built once. Every query is const and thread-safe.
+// and the change evidence, built and prepared for the kernel once (a call with one
+// pose costs little more than that pose in a batch). Every query is const and
+// thread-safe.
 class ChangeScorer {
   public:
     ChangeScorer(const SceneBundle& bundle, VisibilityOptions options = {});
@@ -77,6 +80,7 @@ class ChangeScorer {
   private:
     VisibilityEngine engine_;
     std::vector<ChangeEvidence> evidence_;
+    std::shared_ptr<const kernels::PreparedTargetSet> prepared_;  // evidence_'s targets
 };
 
 }  // namespace deltaseek

@@ -81,6 +81,16 @@ class VisibilityEngine {
                                          const kernels::CameraModel& camera,
                                          kernels::KernelStats* stats = nullptr) const;
 
+    // Targets checked and laid out for the kernel once, for many visible_samples()
+    // calls (kernels::PreparedTargetSet). Throws as visible_samples() does.
+    std::shared_ptr<const kernels::PreparedTargetSet> prepare(
+        std::span<const kernels::TargetSamples> targets) const;
+    // visible_samples() over prepared targets: the same counts, rows in their order.
+    kernels::CountMatrix visible_samples(const kernels::PreparedTargetSet& targets,
+                                         std::span<const Eigen::Isometry3d> cameras,
+                                         const kernels::CameraModel& camera,
+                                         kernels::KernelStats* stats = nullptr) const;
+
     // element_target_samples() of scene element i: a box excludes its own geometry, a
     // mesh excludes nothing. std::out_of_range for a bad index.
     kernels::TargetSamples element_samples(int element) const;

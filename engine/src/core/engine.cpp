@@ -86,13 +86,16 @@ struct Engine::Impl {
         return planner[static_cast<int>(configuration)];
     }
 
-    EvidenceCounts score(const std::vector<ChangeEvidence>& evidence,
+    // The changes' evidence is prepared once, in the scorer; other targets per call.
+    EvidenceCounts score(const std::vector<ChangeEvidence>* elements,
                          std::span<const Eigen::Isometry3d> cameras) const {
         if (cameras.empty()) {
-            const auto rows = static_cast<Eigen::Index>(evidence.size());
+            const auto rows = static_cast<Eigen::Index>(
+                elements ? elements->size() : scorer.evidence().size());
             return {Eigen::MatrixXi(rows, 0), Eigen::MatrixXi(rows, 0)};
         }
-        return score_evidence(evidence, scorer.engine(), cameras, camera_model(camera));
+        if (elements == nullptr) return scorer.score(cameras, camera);
+        return score_evidence(*elements, scorer.engine(), cameras, camera_model(camera));
     }
 
     std::vector<ChangeEvidence> element_evidence(
@@ -156,26 +159,26 @@ std::vector<std::string> Engine::element_ids() const {
 
 EvidenceCounts Engine::score_changes(const PoseArray& poses) const {
     const std::vector<Eigen::Isometry3d> cameras = read_poses(poses);
-    return impl_->score(impl_->scorer.evidence(), cameras);
+    return impl_->score(nullptr, cameras);
 }
 
 EvidenceCounts Engine::score_changes(std::span<const Eigen::Isometry3d> poses) const {
     check_poses(poses);
-    return impl_->score(impl_->scorer.evidence(), poses);
+    return impl_->score(nullptr, poses);
 }
 
 EvidenceCounts Engine::score_elements(std::span<const std::string> elements,
                                       const PoseArray& poses) const {
     const std::vector<ChangeEvidence> evidence = impl_->element_evidence(elements);
     const std::vector<Eigen::Isometry3d> cameras = read_poses(poses);
-    return impl_->score(evidence, cameras);
+    return impl_->score(&evidence, cameras);
 }
 
 EvidenceCounts Engine::score_elements(std::span<const std::string> elements,
                                       std::span<const Eigen::Isometry3d> poses) const {
     const std::vector<ChangeEvidence> evidence = impl_->element_evidence(elements);
     check_poses(poses);
-    return impl_->score(evidence, poses);
+    return impl_->score(&evidence, poses);
 }
 
 const PoseSet& Engine::candidate_poses() const { return impl_->poses; }

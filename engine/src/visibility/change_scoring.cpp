@@ -65,19 +65,23 @@ Eigen::MatrixXd EvidenceCounts::visibility() const {
     return v;
 }
 
-EvidenceCounts score_evidence(const std::vector<ChangeEvidence>& evidence,
-                              const VisibilityEngine& actual,
-                              std::span<const Eigen::Isometry3d> cameras,
-                              const kernels::CameraModel& camera,
-                              kernels::KernelStats* stats) {
+namespace {
+
+// Every target of every change, in evidence order: the rows of one kernel call.
+std::vector<kernels::TargetSamples> all_targets(
+    const std::vector<ChangeEvidence>& evidence) {
     std::vector<kernels::TargetSamples> targets;
     for (const ChangeEvidence& e : evidence) {
         targets.insert(targets.end(), e.targets.begin(), e.targets.end());
     }
-    const kernels::CountMatrix counts =
-        actual.visible_samples(targets, cameras, camera, stats);
+    return targets;
+}
+
+// Per change and pose, the target with the largest V among its rows of `counts`.
+EvidenceCounts best_target_counts(const std::vector<ChangeEvidence>& evidence,
+                                  const kernels::CountMatrix& counts) {
     const auto changes = static_cast<Eigen::Index>(evidence.size());
-    const auto poses = static_cast<Eigen::Index>(cameras.size());
+    const auto poses = counts.cols();
     EvidenceCounts result{Eigen::MatrixXi::Zero(changes, poses),
                           Eigen::MatrixXi::Zero(changes, poses)};
     int row = 0;
@@ -103,13 +107,28 @@ EvidenceCounts score_evidence(const std::vector<ChangeEvidence>& evidence,
     return result;
 }
 
+}  // namespace
+
+EvidenceCounts score_evidence(const std::vector<ChangeEvidence>& evidence,
+                              const VisibilityEngine& actual,
+                              std::span<const Eigen::Isometry3d> cameras,
+                              const kernels::CameraModel& camera,
+                              kernels::KernelStats* stats) {
+    return best_target_counts(
+        evidence, actual.visible_samples(all_targets(evidence), cameras, camera, stats));
+}
+
 ChangeScorer::ChangeScorer(const SceneBundle& bundle, VisibilityOptions options)
-    : engine_(bundle.actual, options), evidence_(change_evidence(bundle, engine_)) {}
+    : engine_(bundle.actual, options),
+      evidence_(change_evidence(bundle, engine_)),
+      prepared_(engine_.prepare(all_targets(evidence_))) {}
 
 EvidenceCounts ChangeScorer::score(std::span<const Eigen::Isometry3d> cameras,
                                    const CameraIntrinsics& intrinsics,
                                    kernels::KernelStats* stats) const {
-    return score_evidence(evidence_, engine_, cameras, camera_model(intrinsics), stats);
+    return best_target_counts(
+        evidence_,
+        engine_.visible_samples(*prepared_, cameras, camera_model(intrinsics), stats));
 }
 
 }  // namespace deltaseek

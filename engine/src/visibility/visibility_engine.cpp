@@ -120,6 +120,28 @@ kernels::CountMatrix VisibilityEngine::visible_samples(
     return counts;
 }
 
+std::shared_ptr<const kernels::PreparedTargetSet> VisibilityEngine::prepare(
+    std::span<const kernels::TargetSamples> targets) const {
+    std::shared_ptr<const kernels::PreparedTargetSet> prepared;
+    if (const auto status = impl_->kernel->prepare(targets, &prepared);
+        status != kernels::KernelStatus::kOk) {
+        fail("OcclusionKernel::prepare", status);
+    }
+    return prepared;
+}
+
+kernels::CountMatrix VisibilityEngine::visible_samples(
+    const kernels::PreparedTargetSet& targets, std::span<const Eigen::Isometry3d> cameras,
+    const kernels::CameraModel& camera, kernels::KernelStats* stats) const {
+    kernels::CountMatrix counts;
+    if (const auto status =
+            impl_->kernel->count_visible(targets, cameras, camera, &counts, stats);
+        status != kernels::KernelStatus::kOk) {
+        fail("OcclusionKernel::count_visible", status);
+    }
+    return counts;
+}
+
 kernels::TargetSamples VisibilityEngine::element_samples(int element) const {
     return element_target_samples(impl_->elements.at(element),
                                   impl_->geometry_ids.at(element),

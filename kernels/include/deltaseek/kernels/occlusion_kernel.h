@@ -30,6 +30,24 @@ struct KernelStats {
     std::int64_t rejected_targets = 0;  // pairs culled before any per-sample test
 };
 
+// Targets checked and laid out once (OcclusionKernel::prepare) for many count_visible
+// calls: a planner that scores one camera pose at a time pays the preparation once, not
+// per call. Immutable; share it between threads freely.
+class PreparedTargetSet {
+  public:
+    ~PreparedTargetSet();
+    PreparedTargetSet(const PreparedTargetSet&) = delete;
+    PreparedTargetSet& operator=(const PreparedTargetSet&) = delete;
+
+    std::size_t size() const noexcept;  // targets
+
+  private:
+    friend class OcclusionKernel;
+    struct Impl;
+    explicit PreparedTargetSet(std::unique_ptr<Impl> impl) noexcept;
+    std::unique_ptr<Impl> impl_;
+};
+
 // Counts, for many targets and camera poses at once, the target samples that a pinhole
 // camera sees: incidence, frustum, then an occlusion segment against one shared scene.
 class OcclusionKernel {
@@ -63,6 +81,19 @@ class OcclusionKernel {
     // figures.
     [[nodiscard]] KernelStatus count_visible(
         std::span<const TargetSamples> targets,
+        std::span<const Eigen::Isometry3d> world_from_camera, const CameraModel& camera,
+        CountMatrix* out, KernelStats* stats = nullptr) const noexcept;
+
+    // The targets of count_visible, checked (the same rules) and prepared once. *out is
+    // set only on kOk. A set is usable with any kernel whose geometry ids cover its
+    // excluded_geometry values (kInvalidArgument otherwise).
+    [[nodiscard]] KernelStatus prepare(
+        std::span<const TargetSamples> targets,
+        std::shared_ptr<const PreparedTargetSet>* out) const noexcept;
+
+    // count_visible over prepared targets: the same counts, without preparing again.
+    [[nodiscard]] KernelStatus count_visible(
+        const PreparedTargetSet& targets,
         std::span<const Eigen::Isometry3d> world_from_camera, const CameraModel& camera,
         CountMatrix* out, KernelStats* stats = nullptr) const noexcept;
 
