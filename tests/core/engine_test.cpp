@@ -168,7 +168,8 @@ TEST(CoreEngine, UnknownElementsAndPlannersAreArgumentErrors) {
             options.planner = "random-walk";
             hall_b().plan_route(options);
         },
-        "planner: unknown 'random-walk' (known: deviation-seeking)");
+        "planner: unknown 'random-walk' (known: deviation-seeking, coverage, frontier, "
+        "goal-directed)");
     expect_argument_error(
         [] {
             PlanOptions options;

@@ -13,6 +13,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <span>
@@ -30,6 +31,7 @@
 #include "deltaseek/error.h"
 #include "deltaseek/greedy_route.h"
 #include "deltaseek/occupancy_grid.h"
+#include "deltaseek/planner.h"
 #include "deltaseek/pose_set.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/scene_bundle.h"
@@ -101,19 +103,28 @@ struct DistanceField {
 
 // A planned route and what it cost, over the engine's candidate viewpoints.
 struct PlannedRoute {
-    std::string planner;  // "deviation-seeking"
+    std::string planner;  // "deviation-seeking", "coverage", "frontier", "goal-directed"
     Configuration configuration = Configuration::kChassis;
-    RouteResult route;             // stations (viewpoint indices), budget used
-    std::vector<DrivenPath> legs;  // legs[i] ends at station i
+    TravelModel distance = TravelModel::kGrid;
+    // kPlanned, or why there is no station (start unreachable, nothing affordable,
+    // nothing to gain): an expected outcome, not an error.
+    PlanStatus status = PlanStatus::kPlanned;
+    RouteResult route;                   // stations (viewpoint indices), budget used
+    std::map<std::string, double> info;  // planner-specific figures (planner.h)
+    std::vector<DrivenPath> legs;  // legs[i] ends at station i; empty for kEuclidean
     std::vector<Eigen::Vector2d> station_xy;
 };
 
 struct PlanOptions {
-    std::string planner = "deviation-seeking";  // the paper's greedy planner
+    std::string planner = "deviation-seeking";  // the paper's greedy planner; planners()
     Configuration configuration = Configuration::kChassis;
-    std::optional<Eigen::Vector2d> start;  // default: the scene's start
-    std::optional<double> budget;          // metres; default: the scene's budget
-    RouteOptions route;                    // prior, gain floor, ramp (budget: above)
+    TravelModel distance = TravelModel::kGrid;  // drivable, or straight-line travel
+    std::optional<Eigen::Vector2d> start;       // default: the scene's start
+    std::optional<double> budget;               // metres; default: the scene's budget
+    // Deviation-seeking: prior, gain floor, step floor, ramp (not route.budget: above).
+    RouteOptions route;
+    // Any planner's parameters by name (Planner::set_parameter), applied last.
+    std::map<std::string, double> parameters;
 };
 
 // A scene with its changes and a robot, ready to score. Build once, query often.
@@ -174,9 +185,11 @@ class Engine {
                                           const Eigen::Vector2d& to) const;
     const OccupancyGrid& grid() const;
 
-    // Plans a route over candidate_poses() with the named planner, scoring with the
-    // nominal scene's changes as the planner's model. ArgumentError for an unknown
-    // planner ("planner: unknown 'foo' (known: deviation-seeking)").
+    // Plans a route over candidate_poses() with the named planner, with the nominal
+    // scene's elements as the planner's model (docs/model.md §7). The travel costs
+    // between candidate positions are kept, so repeated plans share them. ArgumentError
+    // for an unknown planner ("planner: unknown 'foo' (known: deviation-seeking,
+    // coverage, frontier, goal-directed)") or parameter.
     PlannedRoute plan_route(const PlanOptions& options = {}) const;
     // The same over any viewpoints and any planner model: visibility(e, i) is the V
     // the planner assumes of target e from viewpoint i, viewpoint_xy[i] where it is
@@ -189,8 +202,11 @@ class Engine {
     // (columns) for a configuration: what plan_route() assumes. Built once per
     // configuration.
     const Eigen::MatrixXd& planner_visibility(Configuration configuration) const;
-    // The planners plan_route() knows, by name.
+    // The planners plan_route() knows, by name (planner_names()).
     static std::vector<std::string> planners();
+    // The travel costs between the candidate positions (sites in first-appearance
+    // order of the viewpoints), as plan_route() uses them.
+    const TravelCosts& travel_costs(TravelModel model) const;
 
   private:
     struct Impl;

@@ -52,10 +52,18 @@ struct RouteResult {
 // Throws std::invalid_argument when visibility.cols() != viewpoint_xy.size() (both
 // sizes in the message), or for options with budget < 0, min_step <= 0,
 // v_span <= 0 or prior outside (0, 1).
+//
+// This is the "deviation-seeking" planner of planner.h over the grid's travel costs,
+// kept as a function for callers with a DrivableDistance at hand.
 RouteResult plan_greedy_route(const Eigen::MatrixXd& visibility,
                               std::span<const Eigen::Vector2d> viewpoint_xy,
                               const Eigen::Vector2d& start,
                               const DrivableDistance& distance,
                               const RouteOptions& options = {});
+
+class Planner;
+// Sets the deviation-seeking planner's parameters from `options` (not the budget, which
+// is the problem's).
+void set_route_parameters(Planner& planner, const RouteOptions& options);
 
 }  // namespace deltaseek

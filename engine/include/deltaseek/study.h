@@ -37,6 +37,9 @@ struct StudyOptions {
     ContinuousSensingOptions continuous;  // read when sensing is kContinuous
     CandidateOptions candidates;          // grid, yaws, room, start hint, inflation
     RouteOptions route;                   // budget etc.
+    // The route planner (planner.h, planner_names()); route's parameters other than
+    // the budget apply to deviation-seeking only.
+    std::string planner = "deviation-seeking";
     std::vector<Configuration> configurations{
         Configuration::kChassis, Configuration::kWrist, Configuration::kBoth};
     VisibilityOptions visibility;

@@ -9,8 +9,6 @@
 namespace deltaseek {
 namespace {
 
-constexpr const char* kDeviationSeeking = "deviation-seeking";
-
 CandidateOptions candidate_options(const SceneBundle& bundle, const Robot& robot,
                                    const EngineOptions& options) {
     CandidateOptions candidates;
@@ -54,7 +52,11 @@ struct Engine::Impl {
               generate_candidates(bundle.nominal,
                                   candidate_options(bundle, robot, options)),
               robot)),
-          distance(occupancy(bundle, robot, options.grid), options.distance) {
+          distance(occupancy(bundle, robot, options.grid), options.distance),
+          viewpoint_xy(poses.viewpoint_xy()),
+          sites(viewpoint_sites(viewpoint_xy)),
+          grid_costs(TravelCosts::grid(sites.sites, distance)),
+          straight_costs(TravelCosts::euclidean(sites.sites)) {
         for (std::size_t i = 0; i < bundle.actual.elements.size(); ++i) {
             element_index.emplace(bundle.actual.elements[i].id, static_cast<int>(i));
         }
@@ -68,6 +70,10 @@ struct Engine::Impl {
     std::map<std::string, int> element_index;
     PoseSet poses;
     DrivableDistance distance;
+    std::vector<Eigen::Vector2d> viewpoint_xy;  // of the candidate viewpoints
+    ViewpointSites sites;
+    TravelCosts grid_costs;  // between the candidate positions, rows kept
+    TravelCosts straight_costs;
 
     // Built on first use; std::call_once keeps the const queries thread-safe.
     mutable std::once_flag envelope_once;
@@ -96,6 +102,42 @@ struct Engine::Impl {
         }
         if (elements == nullptr) return scorer.score(cameras, camera);
         return score_evidence(*elements, scorer.engine(), cameras, camera_model(camera));
+    }
+
+    PlannedRoute plan(const Eigen::MatrixXd& visibility,
+                      const std::vector<int>& viewpoint_site,
+                      const std::vector<Eigen::Vector2d>& xy, const TravelCosts& costs,
+                      const PlanOptions& options) const {
+        const std::unique_ptr<Planner> planner = make_planner(options.planner);
+        if (options.planner == "deviation-seeking")
+            set_route_parameters(*planner, options.route);
+        for (const auto& [name, value] : options.parameters)
+            planner->set_parameter(name, value);
+        PlanningProblem problem;
+        problem.visibility = &visibility;
+        problem.viewpoint_site = viewpoint_site;
+        problem.costs = &costs;
+        problem.start = options.start.value_or(poses.candidates.start());
+        problem.budget = options.budget.value_or(bundle.defaults.budget);
+        if (!(problem.budget > 0.0) || !std::isfinite(problem.budget)) {
+            throw ArgumentError("budget", "must be a finite number > 0");
+        }
+        check_point(problem.start, "start");
+        PlanResult result = planner->solve(problem);
+
+        PlannedRoute planned;
+        planned.planner = options.planner;
+        planned.configuration = options.configuration;
+        planned.distance = options.distance;
+        planned.status = result.status;
+        planned.info = std::move(result.info);
+        planned.route = std::move(result.route);
+        if (options.distance == TravelModel::kGrid) {
+            planned.legs = driven_legs(planned.route, xy, problem.start, distance);
+        }
+        for (const RouteStation& station : planned.route.stations)
+            planned.station_xy.push_back(xy[station.viewpoint]);
+        return planned;
     }
 
     std::vector<ChangeEvidence> element_evidence(
@@ -235,49 +277,37 @@ const Eigen::MatrixXd& Engine::planner_visibility(Configuration configuration) c
     return impl_->planner_matrix(configuration);
 }
 
-std::vector<std::string> Engine::planners() { return {kDeviationSeeking}; }
+std::vector<std::string> Engine::planners() { return planner_names(); }
+
+const TravelCosts& Engine::travel_costs(TravelModel model) const {
+    return model == TravelModel::kGrid ? impl_->grid_costs : impl_->straight_costs;
+}
 
 PlannedRoute Engine::plan_route(const PlanOptions& options) const {
-    const std::vector<Eigen::Vector2d> viewpoint_xy = impl_->poses.viewpoint_xy();
-    return plan_route(impl_->planner_matrix(options.configuration), viewpoint_xy,
-                      options);
+    return impl_->plan(impl_->planner_matrix(options.configuration),
+                       impl_->sites.viewpoint_site, impl_->viewpoint_xy,
+                       travel_costs(options.distance), options);
 }
 
 PlannedRoute Engine::plan_route(const Eigen::MatrixXd& visibility,
                                 std::span<const Eigen::Vector2d> viewpoint_xy,
                                 const PlanOptions& options) const {
-    if (options.planner != kDeviationSeeking) {
-        std::string known;
-        for (const std::string& name : planners())
-            known += (known.empty() ? "" : ", ") + name;
-        throw ArgumentError("planner",
-                            "unknown '" + options.planner + "' (known: " + known + ")");
-    }
+    for (std::size_t i = 0; i < viewpoint_xy.size(); ++i)
+        check_point(viewpoint_xy[i], "viewpoint_xy", static_cast<std::int64_t>(i));
     if (visibility.cols() != static_cast<Eigen::Index>(viewpoint_xy.size())) {
         throw ArgumentError("visibility",
                             std::to_string(visibility.cols()) + " columns for " +
                                 std::to_string(viewpoint_xy.size()) + " viewpoints");
     }
-    if (!visibility.allFinite()) throw ArgumentError("visibility", "non-finite value");
-    for (std::size_t i = 0; i < viewpoint_xy.size(); ++i)
-        check_point(viewpoint_xy[i], "viewpoint_xy", static_cast<std::int64_t>(i));
-    RouteOptions route = options.route;
-    route.budget = options.budget.value_or(impl_->bundle.defaults.budget);
-    if (!(route.budget > 0.0) || !std::isfinite(route.budget)) {
-        throw ArgumentError("budget", "must be a finite number > 0");
-    }
-    const Eigen::Vector2d start = options.start.value_or(impl_->poses.candidates.start());
-    check_point(start, "start");
-
-    PlannedRoute planned;
-    planned.planner = options.planner;
-    planned.configuration = options.configuration;
-    planned.route =
-        plan_greedy_route(visibility, viewpoint_xy, start, impl_->distance, route);
-    planned.legs = driven_legs(planned.route, viewpoint_xy, start, impl_->distance);
-    for (const RouteStation& station : planned.route.stations)
-        planned.station_xy.push_back(viewpoint_xy[station.viewpoint]);
-    return planned;
+    ViewpointSites sites = viewpoint_sites(viewpoint_xy);
+    const TravelCosts costs =
+        options.distance == TravelModel::kGrid
+            ? TravelCosts::grid(std::move(sites.sites), impl_->distance)
+            : TravelCosts::euclidean(std::move(sites.sites));
+    return impl_->plan(
+        visibility, sites.viewpoint_site,
+        std::vector<Eigen::Vector2d>(viewpoint_xy.begin(), viewpoint_xy.end()), costs,
+        options);
 }
 
 }  // namespace deltaseek

@@ -4,6 +4,7 @@
 
 #include "deltaseek/drivable_distance.h"
 #include "deltaseek/occupancy_grid.h"
+#include "deltaseek/planner.h"
 #include "deltaseek/planner_visibility.h"
 #include "deltaseek/study.h"
 #include "study/continuous_sensing.h"
@@ -132,13 +133,23 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
 
     say(options, "planner visibility over the nominal model: " +
                      std::to_string(study.poses.viewpoints.size()) + " viewpoints");
-    const PlannerVisibility planner = planner_visibility(
+    const PlannerVisibility model = planner_visibility(
         bundle.nominal, study.poses, options.camera, options.visibility);
     const std::vector<Eigen::Vector2d> viewpoint_xy = study.poses.viewpoint_xy();
+    ViewpointSites sites = viewpoint_sites(viewpoint_xy);
+    const TravelCosts costs = TravelCosts::grid(std::move(sites.sites), distance);
+    const std::unique_ptr<Planner> planner = make_planner(options.planner);
+    if (planner->name() == "deviation-seeking")
+        set_route_parameters(*planner, options.route);
     for (const Configuration configuration : options.configurations) {
-        const Eigen::MatrixXd v = planner.of(configuration);
-        RouteResult route =
-            plan_greedy_route(v, viewpoint_xy, study.start, distance, options.route);
+        const Eigen::MatrixXd v = model.of(configuration);
+        PlanningProblem problem;
+        problem.visibility = &v;
+        problem.viewpoint_site = sites.viewpoint_site;
+        problem.costs = &costs;
+        problem.start = study.start;
+        problem.budget = options.route.budget;
+        RouteResult route = planner->solve(problem).route;
         say(options, std::string("route ") + to_string(configuration) + ": " +
                          std::to_string(route.stations.size()) + " stations, " +
                          std::to_string(route.budget_used) + " m");
