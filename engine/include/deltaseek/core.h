@@ -87,7 +87,7 @@ struct EngineOptions {
     DrivableDistanceOptions distance;  // snap radius, field cache
 };
 
-// One scored distance field: the drivable distance from a source to every grid cell,
+// One distance field: the drivable distance from a source to every grid cell,
 // metres from the cell driving starts in (add `snap` for the query point), row-major
 // (rows x cols), +infinity at occupied and unreachable cells.
 struct DistanceField {
