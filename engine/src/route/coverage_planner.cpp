@@ -13,22 +13,19 @@ class CoveragePlanner final : public Planner {
     std::string name() const override { return "coverage"; }
 
     PlanResult solve(const PlanningProblem& problem) const override {
-        planning::check_problem(problem, false);
+        const planning::SiteProblem site = planning::site_problem(problem);
         const int sites = problem.costs->size();
-        const std::vector<int> rank = planning::tie_rank(problem, sites, "sites");
-        const std::vector<std::vector<int>> members = planning::site_members(problem);
-        const std::vector<double> from_start = problem.costs->from_point(problem.start);
         std::shared_ptr<const std::vector<double>> here;
 
         RouteResult route;
         std::vector<char> visited(sites, 0);
         while (true) {
-            const std::vector<double>& cost = here ? *here : from_start;
+            const std::vector<double>& cost = here ? *here : site.from_start;
             int nearest = -1;
             for (int s = 0; s < sites; ++s) {
-                if (visited[s] || members[s].empty()) continue;
+                if (visited[s] || site.members[s].empty()) continue;
                 if (nearest < 0 || cost[s] < cost[nearest] ||
-                    (cost[s] == cost[nearest] && rank[s] < rank[nearest])) {
+                    (cost[s] == cost[nearest] && site.rank[s] < site.rank[nearest])) {
                     nearest = s;
                 }
             }
@@ -38,11 +35,11 @@ class CoveragePlanner final : public Planner {
                 route.budget_used + cost[nearest] > problem.budget) {
                 break;
             }
-            planning::visit_site(members[nearest], cost[nearest], &route);
+            planning::visit_site(site.members[nearest], cost[nearest], &route);
             visited[nearest] = 1;
             here = problem.costs->from_site(nearest);
         }
-        return planning::finish(problem, from_start, std::move(route));
+        return planning::finish(problem, site.from_start, std::move(route));
     }
 };
 

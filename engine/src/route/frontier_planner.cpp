@@ -24,14 +24,11 @@ class FrontierPlanner final : public Planner {
     std::string name() const override { return "frontier"; }
 
     PlanResult solve(const PlanningProblem& problem) const override {
-        planning::check_problem(problem, false);
+        const planning::SiteProblem site = planning::site_problem(problem);
         const int sites = problem.costs->size();
-        const std::vector<int> rank = planning::tie_rank(problem, sites, "sites");
-        const std::vector<std::vector<int>> members = planning::site_members(problem);
-        const std::vector<double> from_start = problem.costs->from_point(problem.start);
         const double range = value("sensor_range");
         const double min_step = value("min_step");
-        const std::vector<int> cell_base = cell_bases(problem, members);
+        const std::vector<int> cell_base = cell_bases(problem, site.members);
 
         RouteResult route;
         std::vector<char> visited(sites, 0);
@@ -39,12 +36,12 @@ class FrontierPlanner final : public Planner {
         int revealed_cells = 0;
         std::shared_ptr<const std::vector<double>> here;
         while (true) {
-            const std::vector<double>& cost = here ? *here : from_start;
+            const std::vector<double>& cost = here ? *here : site.from_start;
             int best = -1;
             double best_score = 0.0;
             std::vector<int> best_new;
             for (int s = 0; s < sites; ++s) {
-                if (visited[s] || members[s].empty()) continue;
+                if (visited[s] || site.members[s].empty()) continue;
                 const double step = cost[s];
                 if (!std::isfinite(step) || route.budget_used + step > problem.budget)
                     continue;
@@ -54,7 +51,7 @@ class FrontierPlanner final : public Planner {
                 const double score =
                     static_cast<double>(fresh.size()) / std::max(step, min_step);
                 if (best < 0 || score > best_score ||
-                    (score == best_score && rank[s] < rank[best])) {
+                    (score == best_score && site.rank[s] < site.rank[best])) {
                     best = s;
                     best_score = score;
                     best_new = fresh;
@@ -63,11 +60,11 @@ class FrontierPlanner final : public Planner {
             if (best < 0) break;
             for (const int k : best_new) seen[k] = 1;
             revealed_cells += static_cast<int>(best_new.size());
-            planning::visit_site(members[best], cost[best], &route);
+            planning::visit_site(site.members[best], cost[best], &route);
             visited[best] = 1;
             here = problem.costs->from_site(best);
         }
-        PlanResult result = planning::finish(problem, from_start, std::move(route));
+        PlanResult result = planning::finish(problem, site.from_start, std::move(route));
         result.info["revealed_cells"] = revealed_cells;
         result.info["cells"] = static_cast<double>(cell_base.size());
         return result;

@@ -161,6 +161,12 @@ std::vector<std::vector<int>> site_members(const PlanningProblem& problem) {
     return members;
 }
 
+SiteProblem site_problem(const PlanningProblem& problem) {
+    check_problem(problem, false);
+    return {tie_rank(problem, problem.costs->size(), "sites"), site_members(problem),
+            problem.costs->from_point(problem.start)};
+}
+
 void visit_site(const std::vector<int>& members, double step, RouteResult* route) {
     bool first = true;
     for (const int v : members) {

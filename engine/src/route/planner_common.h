@@ -15,6 +15,14 @@ std::vector<int> tie_rank(const PlanningProblem& problem, int count, const char*
 std::vector<std::vector<int>> site_members(const PlanningProblem& problem);
 // Appends every viewpoint of a site as a station: the first pays `step`, the others 0.
 void visit_site(const std::vector<int>& members, double step, RouteResult* route);
+// What the base-by-base planners (coverage, frontier, goal-directed) start from: the
+// problem checked, tie ranks over the sites, each site's viewpoints, the start's costs.
+struct SiteProblem {
+    std::vector<int> rank;
+    std::vector<std::vector<int>> members;
+    std::vector<double> from_start;
+};
+SiteProblem site_problem(const PlanningProblem& problem);
 // The status and unreachable viewpoints of a finished route.
 PlanResult finish(const PlanningProblem& problem, const std::vector<double>& from_start,
                   RouteResult route);
