@@ -76,9 +76,9 @@ TEST(PaperMode, StudyRoutes) {
         EXPECT_EQ(chassis.outcomes[c].detected, chassis_seen[c])
             << chassis.outcomes[c].change_id;
     }
-    EXPECT_EQ(chassis.outcomes[2].miss, "capability");  // H1
-    EXPECT_EQ(chassis.outcomes[3].miss, "capability");  // H2
-    EXPECT_EQ(chassis.outcomes[5].miss, "routing");     // I2: 14 admissible poses
+    EXPECT_EQ(chassis.outcomes[2].miss, MissReason::kCapability);  // H1
+    EXPECT_EQ(chassis.outcomes[3].miss, MissReason::kCapability);  // H2
+    EXPECT_EQ(chassis.outcomes[5].miss, MissReason::kRouting);  // I2: 14 admissible poses
     EXPECT_NEAR(*chassis.outcomes[0].distance, 14.203, 1e-3);
     ASSERT_TRUE(study.median_wrist && study.median_chassis);
     EXPECT_NEAR(*study.median_wrist, 6.0, 0.05);

@@ -129,13 +129,14 @@ TEST(Replay, DetectsByHand) {
     EXPECT_TRUE(u.detected);
     EXPECT_EQ(u.first_viewpoint, 2);
     EXPECT_EQ(u.sensor, Sensor::kChassis);
-    EXPECT_EQ(u.evidence, "actual");
+    EXPECT_EQ(u.evidence, EvidenceSource::kActual);
     EXPECT_EQ(u.distance_at_detection, 1.0);
     const DetectionRecord& d = r.detections[1];
     EXPECT_EQ(d.observability_class, "unclassified");
     EXPECT_EQ(d.first_viewpoint, 1);
     EXPECT_EQ(d.sensor, Sensor::kWrist);
-    EXPECT_EQ(d.evidence, "nominal");  // the vacated place, seen from viewpoint 1
+    EXPECT_EQ(d.evidence,
+              EvidenceSource::kNominal);  // the vacated place, seen from viewpoint 1
     EXPECT_EQ(d.distance_at_detection, 0.0);
     EXPECT_GT(d.best_visible_fraction, 0.05);
     EXPECT_EQ(r.summary.detected_count, 2);

@@ -114,7 +114,7 @@ inline ReportInputs report_inputs() {
 
     const auto outcome = [&](int c, bool detected, std::optional<double> distance,
                              std::optional<int> station, std::optional<Sensor> by,
-                             double best, const std::string& miss) {
+                             double best, std::optional<MissReason> miss) {
         ChangeOutcome o;
         o.change_id = scenario.changes[c].id;
         o.observability_class = scenario.changes[c].observability_class;
@@ -134,28 +134,28 @@ inline ReportInputs report_inputs() {
     chassis.route.stations = {
         {0, 0.0, 0.0, 0.35}, {9, 1.5, 1.5, 0.2}, {8, 0.0, 1.5, 0.1}};
     chassis.route.budget_used = 1.5;
-    chassis.outcomes = {outcome(0, true, 0.0, 0, Sensor::kChassis, 0.31, ""),
-                        outcome(1, false, {}, {}, {}, 0.0, "capability"),
-                        outcome(2, false, {}, {}, {}, 0.0186, "routing"),
-                        outcome(3, true, 1.5, 2, Sensor::kChassis, 0.11, "")};
+    chassis.outcomes = {outcome(0, true, 0.0, 0, Sensor::kChassis, 0.31, std::nullopt),
+                        outcome(1, false, {}, {}, {}, 0.0, MissReason::kCapability),
+                        outcome(2, false, {}, {}, {}, 0.0186, MissReason::kRouting),
+                        outcome(3, true, 1.5, 2, Sensor::kChassis, 0.11, std::nullopt)};
     chassis.detected = 2;
     ConfigurationResult wrist;
     wrist.configuration = Configuration::kWrist;
     wrist.route.stations = {{3, 1.0, 0.0, 0.4}, {13, 2.2, 2.2, 0.3}};
     wrist.route.budget_used = 3.2;
-    wrist.outcomes = {outcome(0, true, 2.2, 1, Sensor::kWrist, 0.37, ""),
-                      outcome(1, true, 0.0, 0, Sensor::kWrist, 0.13, ""),
-                      outcome(2, true, 2.2, 1, Sensor::kWrist, 0.09, ""),
-                      outcome(3, false, {}, {}, {}, 0.0, "capability")};
+    wrist.outcomes = {outcome(0, true, 2.2, 1, Sensor::kWrist, 0.37, std::nullopt),
+                      outcome(1, true, 0.0, 0, Sensor::kWrist, 0.13, std::nullopt),
+                      outcome(2, true, 2.2, 1, Sensor::kWrist, 0.09, std::nullopt),
+                      outcome(3, false, {}, {}, {}, 0.0, MissReason::kCapability)};
     wrist.detected = 3;
     ConfigurationResult both;
     both.configuration = Configuration::kBoth;
     both.route.stations = {{1, 0.0, 0.0, 0.5}, {12, 1.5, 1.5, 0.3}, {0, 1.8, 3.3, 0.2}};
     both.route.budget_used = 3.3;
-    both.outcomes = {outcome(0, true, 0.0, 0, Sensor::kWrist, 0.37, ""),
-                     outcome(1, true, 1.5, 1, Sensor::kWrist, 0.13, ""),
-                     outcome(2, true, 3.3, 2, Sensor::kChassis, 0.07, ""),
-                     outcome(3, true, 3.3, 2, Sensor::kChassis, 0.11, "")};
+    both.outcomes = {outcome(0, true, 0.0, 0, Sensor::kWrist, 0.37, std::nullopt),
+                     outcome(1, true, 1.5, 1, Sensor::kWrist, 0.13, std::nullopt),
+                     outcome(2, true, 3.3, 2, Sensor::kChassis, 0.07, std::nullopt),
+                     outcome(3, true, 3.3, 2, Sensor::kChassis, 0.11, std::nullopt)};
     both.detected = 4;
     r.configurations = {chassis, wrist, both};
     r.median_chassis = 0.0;

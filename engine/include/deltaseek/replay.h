@@ -11,6 +11,7 @@
 #include "deltaseek/change_scoring.h"
 #include "deltaseek/configuration.h"
 #include "deltaseek/drivable_distance.h"
+#include "deltaseek/from_string.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/scene_bundle.h"
 #include "deltaseek/sensor_poses.h"
@@ -39,6 +40,13 @@ struct ReplayOptions {
     VisibilityOptions visibility;
 };
 
+// Which target of a change gave the detecting evidence: the actual scene's target
+// (kActual, "actual") or the vacated nominal one (kNominal, "nominal").
+enum class EvidenceSource { kActual, kNominal };
+const char* to_string(EvidenceSource source);
+template <>
+EvidenceSource from_string<EvidenceSource>(std::string_view text);
+
 // One change as the trajectory saw it (reference-pipeline §8 `detect_along` record).
 struct DetectionRecord {
     std::string id;
@@ -52,8 +60,8 @@ struct DetectionRecord {
     // max over the viewpoints up to and including the detecting one of V, each
     // rounded to 6 decimals (python round) when it raised the maximum.
     double best_visible_fraction = 0.0;
-    std::optional<std::string> evidence;  // "actual" or "nominal"
-    std::optional<Sensor> sensor;         // the first camera over the threshold
+    std::optional<EvidenceSource> evidence;  // nullopt when undetected
+    std::optional<Sensor> sensor;            // the first camera over the threshold
     // round(d[first_viewpoint], 6); set by evaluate_trajectory (and by summarize's
     // caller), nullopt when undetected.
     std::optional<double> distance_at_detection;

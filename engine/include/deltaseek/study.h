@@ -12,6 +12,7 @@
 #include "deltaseek/capability.h"
 #include "deltaseek/configuration.h"
 #include "deltaseek/envelope.h"
+#include "deltaseek/from_string.h"
 #include "deltaseek/greedy_route.h"
 #include "deltaseek/path_statistics.h"
 #include "deltaseek/pose_set.h"
@@ -50,6 +51,14 @@ struct StudyOptions {
         work_progress;
 };
 
+// Why an undetected change was missed: no admissible pose of the configuration exists
+// (kCapability, "capability"), or poses exist but the route did not reach one
+// (kRouting, "routing").
+enum class MissReason { kCapability, kRouting };
+const char* to_string(MissReason reason);
+template <>
+MissReason from_string<MissReason>(std::string_view text);
+
 // One change as one configuration's route saw it.
 struct ChangeOutcome {
     std::string change_id;
@@ -60,10 +69,7 @@ struct ChangeOutcome {
     std::optional<int> station;         // index into the route's stations
     std::optional<Sensor> resolved_by;  // first camera over the threshold
     double best_visibility = 0.0;       // best V along the whole route
-    // Why an undetected change was missed: no admissible pose of this configuration
-    // exists ("capability"), or poses exist but the route did not reach one
-    // ("routing"). Empty when detected.
-    std::string miss;
+    std::optional<MissReason> miss;     // why it was missed; nullopt when detected
 };
 
 struct ConfigurationResult {

@@ -8,6 +8,7 @@
 
 #include "deltaseek/error.h"
 #include "deltaseek/occupancy_grid.h"
+#include "io/enum_names.h"
 #include "io/python_repr.h"
 
 namespace deltaseek {
@@ -16,7 +17,7 @@ namespace {
 // One evidence source of a change: a single target, named as the reference names it.
 struct Source {
     int change = 0;
-    const char* name = "actual";  // "actual" or "nominal"
+    EvidenceSource source = EvidenceSource::kActual;
 };
 
 // Every target of every change as its own evidence, so that one kernel call gives
@@ -29,7 +30,8 @@ std::vector<ChangeEvidence> split_sources(const std::vector<ChangeEvidence>& evi
         const bool missing = scenario.changes[c].type == ChangeType::kMissing;
         for (std::size_t t = 0; t < evidence[c].targets.size(); ++t) {
             split.push_back({evidence[c].change_id, {evidence[c].targets[t]}});
-            sources.push_back({c, missing || t > 0 ? "nominal" : "actual"});
+            sources.push_back({c, missing || t > 0 ? EvidenceSource::kNominal
+                                                   : EvidenceSource::kActual});
         }
     }
     return split;
@@ -127,6 +129,16 @@ const char* to_string(LegDistance distance) {
     return distance == LegDistance::kGrid ? "grid" : "euclidean";
 }
 
+const char* to_string(EvidenceSource source) {
+    return source == EvidenceSource::kActual ? "actual" : "nominal";
+}
+
+template <>
+EvidenceSource from_string<EvidenceSource>(std::string_view text) {
+    return enum_from_string("EvidenceSource", text,
+                            {EvidenceSource::kActual, EvidenceSource::kNominal});
+}
+
 std::vector<DetectionRecord> detect_along(const SceneBundle& bundle,
                                           const ChangeScorer& scorer,
                                           const Trajectory& trajectory,
@@ -191,7 +203,7 @@ std::vector<DetectionRecord> detect_along(const SceneBundle& bundle,
                 if (is_admissible_count(visible, total)) {
                     record.detected = true;
                     record.first_viewpoint = v;
-                    record.evidence = sources[best].name;
+                    record.evidence = sources[best].source;
                     record.sensor = cameras[k].sensor;
                     --undetected;
                 }

@@ -59,7 +59,7 @@ std::string replay_markdown(const ReplayResult& result, const SceneBundle& bundl
                 to_string(r.type) + " | " + (r.detected ? "yes" : "no") + " | " +
                 (r.first_viewpoint ? std::to_string(*r.first_viewpoint) : "—") + " | " +
                 (r.sensor ? to_string(*r.sensor) : "—") + " | " +
-                (r.evidence ? *r.evidence : "—") + " | " +
+                (r.evidence ? to_string(*r.evidence) : "—") + " | " +
                 fixed(r.best_visible_fraction, 4) + " | " +
                 (r.distance_at_detection ? fixed(*r.distance_at_detection, 3) : "—") +
                 " |\n";

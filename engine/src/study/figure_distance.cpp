@@ -206,10 +206,11 @@ Figure distance_figure(const StudyResult& result, const SceneBundle& bundle,
                     doc.line(cx - 4.5, cy - 4.5, cx + 4.5, cy + 4.5, cross);
                     doc.line(cx - 4.5, cy + 4.5, cx + 4.5, cy - 4.5, cross);
                     value.italic = true;
-                    value.fill = o.miss == "capability" ? "#b00000" : "#444444";
+                    value.fill =
+                        o.miss == MissReason::kCapability ? "#b00000" : "#444444";
                     std::string text =
                         std::string(to_string(r.configuration)) + ": missed (" +
-                        (o.miss.empty() ? std::string("not observed") : o.miss) + ")";
+                        (o.miss ? to_string(*o.miss) : "not observed") + ")";
                     if (along != nullptr) {
                         text += "; continuous: " + metres(*along->distance);
                     }

@@ -37,7 +37,8 @@ std::string study_csv(const StudyResult& result, const SceneBundle& /*bundle*/,
                    (o.detected ? "true" : "false") + "," +
                    (o.distance ? fixed(*o.distance, 4) : "") + "," +
                    (o.resolved_by ? to_string(*o.resolved_by) : "") + "," +
-                   fixed(o.best_visibility, 4) + "," + csv_cell(o.miss) + "," +
+                   fixed(o.best_visibility, 4) + "," +
+                   (o.miss ? to_string(*o.miss) : "") + "," +
                    std::to_string(admissible_poses(result, r.configuration, c)) + "\n";
         }
     }

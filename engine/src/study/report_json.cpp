@@ -165,7 +165,7 @@ json outcome_entries(const std::vector<ChangeOutcome>& outcomes) {
                            {"resolved_by", o.resolved_by ? json(to_string(*o.resolved_by))
                                                          : json(nullptr)},
                            {"best_visible_fraction", rounded(o.best_visibility, 4)},
-                           {"miss", o.miss.empty() ? json(nullptr) : json(o.miss)}});
+                           {"miss", o.miss ? json(to_string(*o.miss)) : json(nullptr)}});
     }
     return entries;
 }
@@ -236,7 +236,7 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
                 {"stations_detected", c.stations},
                 {"by_class", std::move(classes)},
                 {"recovered", std::move(recovered)},
-                {"paper_statement", c.verdict()},
+                {"paper_statement", to_string(c.verdict())},
                 {"outcomes", outcome_entries(r.continuous_outcomes)}};
         }
         doc["continuous_sensing"] = {
@@ -309,9 +309,6 @@ namespace deltaseek {
 namespace {
 
 json replay_record(const DetectionRecord& r) {
-    const auto text_or_null = [](const std::optional<std::string>& value) {
-        return value ? json(*value) : json(nullptr);
-    };
     return {
         {"id", r.id},
         {"type", to_string(r.type)},
@@ -322,7 +319,7 @@ json replay_record(const DetectionRecord& r) {
         {"detected", r.detected},
         {"first_viewpoint", r.first_viewpoint ? json(*r.first_viewpoint) : json(nullptr)},
         {"best_visible_fraction", r.best_visible_fraction},
-        {"evidence", text_or_null(r.evidence)},
+        {"evidence", r.evidence ? json(to_string(*r.evidence)) : json(nullptr)},
         {"sensor", r.sensor ? json(to_string(*r.sensor)) : json(nullptr)},
         {"distance_at_detection",
          r.distance_at_detection ? json(*r.distance_at_detection) : json(nullptr)}};

@@ -75,26 +75,26 @@ double best_over_poses(const StudyResult& result, Configuration configuration,
 
 std::string miss_text(const ChangeOutcome& outcome, const StudyResult& result,
                       Configuration configuration, int change) {
-    if (outcome.miss == "capability") {
+    if (outcome.miss == MissReason::kCapability) {
         return "capability limit — admissible from " +
                admissible_text(result, configuration, change) +
                ", so no route could observe it (best V over all of them " +
                fixed(best_over_poses(result, configuration, change), 3) + ")";
     }
-    if (outcome.miss == "routing") {
+    if (outcome.miss == MissReason::kRouting) {
         return "routing outcome — admissible from " +
                admissible_text(result, configuration, change) +
                ", the route did not reach one (best V along the route " +
                fixed(outcome.best_visibility, 3) + ")";
     }
-    return outcome.miss.empty() ? "not observed" : md(outcome.miss);
+    return "not observed";
 }
 
 std::string miss_cell(const ChangeOutcome& outcome) {
     if (outcome.detected) return "—";
-    if (outcome.miss == "capability") return "capability limit";
-    if (outcome.miss == "routing") return "routing outcome";
-    return md(outcome.miss);
+    if (outcome.miss == MissReason::kCapability) return "capability limit";
+    if (outcome.miss == MissReason::kRouting) return "routing outcome";
+    return "";
 }
 
 int admissible_sum(const StudyResult& result, Configuration configuration, int change) {
@@ -455,7 +455,7 @@ void continuous_section(std::string& out, const StudyResult& result) {
                std::to_string(c.samples) + " | " + std::to_string(c.stations) + " | " +
                std::to_string(c.continuous) + " | " +
                signed_count(c.gained("incidence")) + " | " +
-               signed_count(c.gained("height")) + " | " + c.verdict() + " |\n";
+               signed_count(c.gained("height")) + " | " + to_string(c.verdict()) + " |\n";
     }
     out +=
         "\n| configuration | change | class | stations (m) | continuous (m) |\n"

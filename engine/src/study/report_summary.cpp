@@ -79,9 +79,10 @@ std::string continuous_summary(const StudyResult& study, const SceneBundle& bund
     }
     std::string verdict;
     for (const SensingComparison& c : comparisons) {
-        verdict += format("%s%s %s (incidence %+d, height %+d)",
-                          verdict.empty() ? "" : "; ", to_string(c.configuration),
-                          c.verdict().c_str(), c.gained("incidence"), c.gained("height"));
+        verdict +=
+            format("%s%s %s (incidence %+d, height %+d)", verdict.empty() ? "" : "; ",
+                   to_string(c.configuration), to_string(c.verdict()),
+                   c.gained("incidence"), c.gained("height"));
     }
     return text +
            "  the paper's \"recovers one incidence-class change, height unchanged\": " +
@@ -125,7 +126,7 @@ std::string study_summary(const StudyResult& study, const SceneBundle& bundle) {
                 text += format("  %-24s seen at %6.2f m by the %s camera (best V %.3f)\n",
                                o.change_id.c_str(), *o.distance,
                                to_string(*o.resolved_by), o.best_visibility);
-            } else if (o.miss == "capability") {
+            } else if (o.miss == MissReason::kCapability) {
                 text += format(
                     "  %-24s missed: capability limit, no admissible %s pose of %zu\n",
                     o.change_id.c_str(), name, pose_total(study, r.configuration));

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "io/enum_names.h"
+
 namespace deltaseek {
 
 int SensingComparison::gained(const std::string& observability_class) const {
@@ -15,11 +17,30 @@ bool SensingComparison::paper_claim_holds() const {
     return gained("incidence") == 1 && gained("height") == 0;
 }
 
-std::string SensingComparison::verdict() const {
+const char* to_string(SensingVerdict verdict) {
+    switch (verdict) {
+        case SensingVerdict::kHolds:
+            return "holds";
+        case SensingVerdict::kDoesNotHold:
+            return "does not hold";
+        case SensingVerdict::kNothingToRecover:
+            return "nothing to recover";
+    }
+    return "unknown";
+}
+
+template <>
+SensingVerdict from_string<SensingVerdict>(std::string_view text) {
+    return enum_from_string("SensingVerdict", text,
+                            {SensingVerdict::kHolds, SensingVerdict::kDoesNotHold,
+                             SensingVerdict::kNothingToRecover});
+}
+
+SensingVerdict SensingComparison::verdict() const {
     int changes = 0;
     for (const ClassComparison& c : classes) changes += c.changes;
-    if (stations == changes) return "nothing to recover";
-    return paper_claim_holds() ? "holds" : "does not hold";
+    if (stations == changes) return SensingVerdict::kNothingToRecover;
+    return paper_claim_holds() ? SensingVerdict::kHolds : SensingVerdict::kDoesNotHold;
 }
 
 std::vector<SensingComparison> compare_sensing(const StudyResult& study) {

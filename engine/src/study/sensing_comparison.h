@@ -3,9 +3,17 @@
 #include <string>
 #include <vector>
 
+#include "deltaseek/from_string.h"
 #include "deltaseek/study.h"
 
 namespace deltaseek {
+
+// The paper's statement on continuous sensing, as a study reads it: it holds, it does
+// not hold, or there is nothing to recover (the stations already observe every change).
+enum class SensingVerdict { kHolds, kDoesNotHold, kNothingToRecover };
+const char* to_string(SensingVerdict verdict);  // "holds", "does not hold", ...
+template <>
+SensingVerdict from_string<SensingVerdict>(std::string_view text);
 
 // Continuous sensing beside the stations-only result of the same route, for the
 // summary, study.md and the distance figure (one reading, three views).
@@ -27,9 +35,8 @@ struct SensingComparison {
     // The paper's statement: continuous sensing recovers one incidence-class change
     // and leaves the height result unchanged.
     bool paper_claim_holds() const;
-    // "holds", "does not hold", or "nothing to recover" when the stations already
-    // observe every change.
-    std::string verdict() const;
+    // kNothingToRecover when the stations already observe every change.
+    SensingVerdict verdict() const;
     int gained(const std::string& observability_class) const;
 };
 

@@ -5,6 +5,7 @@
 #include "deltaseek/drivable_distance.h"
 #include "deltaseek/occupancy_grid.h"
 #include "deltaseek/study.h"
+#include "io/enum_names.h"
 #include "study/continuous_sensing.h"
 
 namespace deltaseek {
@@ -98,7 +99,8 @@ ConfigurationResult score_route(Configuration configuration, RouteResult route,
             if (uses(configuration, Sensor::kWrist)) {
                 admissible += study.wrist_capability.admissible_counts[c];
             }
-            outcome.miss = admissible == 0 ? "capability" : "routing";
+            outcome.miss =
+                admissible == 0 ? MissReason::kCapability : MissReason::kRouting;
         }
         result.detected += outcome.detected ? 1 : 0;
         result.outcomes.push_back(std::move(outcome));
@@ -110,6 +112,16 @@ ConfigurationResult score_route(Configuration configuration, RouteResult route,
 
 const char* to_string(Sensing sensing) {
     return sensing == Sensing::kContinuous ? "continuous" : "stations";
+}
+
+const char* to_string(MissReason reason) {
+    return reason == MissReason::kCapability ? "capability" : "routing";
+}
+
+template <>
+MissReason from_string<MissReason>(std::string_view text) {
+    return enum_from_string("MissReason", text,
+                            {MissReason::kCapability, MissReason::kRouting});
 }
 
 StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
