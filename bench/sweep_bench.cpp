@@ -31,7 +31,7 @@ const Workload& workload() {
 // poses; 1: 0.5 m grid x 16 yaws, both sensors).
 void SweepHallB(benchmark::State& state) {
     const auto backend =
-        state.range(0) == 0 ? kernels::Backend::kEmbree : kernels::Backend::kScalar;
+        state.range(0) == 0 ? VisibilityBackend::kEmbree : VisibilityBackend::kScalar;
     const int threads = static_cast<int>(state.range(1));
     const bool dense = state.range(2) == 1;
     const Workload& w = workload();

@@ -40,7 +40,7 @@ TEST(PaperMode, WristCameraHeights) {
 TEST(PaperMode, ChassisPoseCountsPerChange) {
     const CandidateSet candidates =
         generate_candidates(hall_b().scene.nominal, hall_b().candidates());
-    for (const auto backend : {kernels::Backend::kEmbree, kernels::Backend::kScalar}) {
+    for (const auto backend : {VisibilityBackend::kEmbree, VisibilityBackend::kScalar}) {
         const VisibilityEngine actual(hall_b().scene.actual, {backend, 2});
         const Capability chassis =
             sweep_capability(hall_b().scene, hall_b().robot, candidates, Sensor::kChassis,

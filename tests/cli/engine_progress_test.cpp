@@ -56,7 +56,7 @@ struct HallB {
 TEST(EngineProgress, SweepInBatchesGivesTheSameCapability) {
     const HallB hall_b;
     const CandidateSet candidates = hall_b.candidates(0.5);
-    const VisibilityEngine actual(hall_b.scene.actual, {kernels::Backend::kEmbree, 2});
+    const VisibilityEngine actual(hall_b.scene.actual, {VisibilityBackend::kEmbree, 2});
     for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
         const Capability whole = sweep_capability(hall_b.scene, hall_b.robot, candidates,
                                                   sensor, actual, hall_b.robot.camera);

@@ -15,7 +15,7 @@ TEST(MeshSamples, AreaWeightedAndDeterministic) {
     m.triangles = {{0, 1, 2}, {3, 5, 4}};
     MeshSampleOptions options;
     options.per_square_metre = 10.0;
-    const MeshSamples s = sample_mesh_surface(m, options);
+    const SurfaceSamples s = sample_mesh_surface(m, options);
     ASSERT_EQ(s.points.cols(), 40);  // 4 m2 x 10 by hand
     int first = 0;
     for (int i = 0; i < s.points.cols(); ++i) {
@@ -37,7 +37,7 @@ TEST(MeshSamples, AreaWeightedAndDeterministic) {
             EXPECT_LE(p.x() / 3 - p.y() / 2, 1.0 + 1e-12);
         }
     }
-    const MeshSamples again = sample_mesh_surface(m, options);
+    const SurfaceSamples again = sample_mesh_surface(m, options);
     EXPECT_EQ(again.points, s.points);
 }
 

@@ -10,7 +10,7 @@
 namespace deltaseek {
 namespace {
 
-std::string study_bytes(int threads, kernels::Backend backend) {
+std::string study_bytes(int threads, VisibilityBackend backend) {
     const SceneBundle scene = load_scene_folder(test::hall_b_dir());
     const Robot robot = load_robot(test::robot_path());
     StudyOptions options;
@@ -23,9 +23,9 @@ std::string study_bytes(int threads, kernels::Backend backend) {
 }
 
 TEST(StudyDeterminism, SameBytesAtOneAndFourThreads) {
-    const std::string one = study_bytes(1, kernels::Backend::kEmbree);
-    EXPECT_EQ(one, study_bytes(4, kernels::Backend::kEmbree));
-    EXPECT_EQ(one, study_bytes(2, kernels::Backend::kScalar));
+    const std::string one = study_bytes(1, VisibilityBackend::kEmbree);
+    EXPECT_EQ(one, study_bytes(4, VisibilityBackend::kEmbree));
+    EXPECT_EQ(one, study_bytes(2, VisibilityBackend::kScalar));
 }
 
 }  // namespace

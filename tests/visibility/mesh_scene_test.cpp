@@ -56,11 +56,11 @@ TEST(MeshScene, ImportedDoorOpeningIsSeeThrough) {
         isometry_from_pose(Pose{{3.0, -1.0, 1.0}, {0.0, 0.0, M_PI / 2}})};
     const auto count = [&](const Scene& scene) {
         const VisibilityEngine engine(scene);
-        const std::vector<kernels::TargetSamples> targets = {engine.element_samples(1),
-                                                             engine.element_samples(2)};
-        return engine.visible_samples(targets, camera, kernels::CameraModel{});
+        const std::vector<SurfaceSamples> targets = {engine.element_samples(1),
+                                                     engine.element_samples(2)};
+        return engine.visible_samples(targets, camera, CameraModel{});
     };
-    const kernels::CountMatrix through_mesh = count(mesh), through_box = count(obb);
+    const CountMatrix through_mesh = count(mesh), through_box = count(obb);
     EXPECT_EQ(through_mesh(0, 0), 9);
     EXPECT_EQ(through_box(0, 0), 0);
     EXPECT_EQ(through_mesh(1, 0), 0);

@@ -20,7 +20,7 @@ using test::box_element;
 
 // A box's 8 corners (bit 0/1/2 = +x/+y/+z half) and 12 triangles, counter-clockwise
 // seen from outside.
-TriangleMesh box_mesh(const kernels::OrientedBox& box) {
+TriangleMesh box_mesh(const OrientedBox& box) {
     TriangleMesh mesh;
     for (int corner = 0; corner < 8; ++corner) {
         const Eigen::Vector3d local((corner & 1) ? 1.0 : -1.0, (corner & 2) ? 1.0 : -1.0,
@@ -56,14 +56,14 @@ Eigen::Isometry3d camera_at(const Eigen::Vector3d& xyz, double yaw) {
     return isometry_from_pose(Pose{xyz, {0.0, 0.0, yaw}});
 }
 
-kernels::CountMatrix counts(const Scene& scene, int target,
-                            const std::vector<Eigen::Isometry3d>& cameras,
-                            kernels::Backend backend = kernels::Backend::kEmbree) {
+CountMatrix counts(const Scene& scene, int target,
+                   const std::vector<Eigen::Isometry3d>& cameras,
+                   VisibilityBackend backend = VisibilityBackend::kEmbree) {
     VisibilityOptions options;
     options.backend = backend;
     const VisibilityEngine engine(scene, options);
-    const std::vector<kernels::TargetSamples> targets = {engine.element_samples(target)};
-    return engine.visible_samples(targets, cameras, kernels::CameraModel{});
+    const std::vector<SurfaceSamples> targets = {engine.element_samples(target)};
+    return engine.visible_samples(targets, cameras, CameraModel{});
 }
 
 // By hand: the target's -x face (9 samples at x = 1.7) faces a camera at the origin
@@ -94,11 +94,11 @@ TEST(VisibilityEngine, MeshOccluderEqualsTheBoxItWasMadeFrom) {
         const Eigen::Vector3d d = Eigen::Vector3d(2.0, 0.0, 0.0) - c;
         cameras.push_back(camera_at(c, std::atan2(d.y(), d.x()) + jitter(rng)));
     }
-    for (const kernels::Backend backend :
-         {kernels::Backend::kEmbree, kernels::Backend::kScalar}) {
-        const kernels::CountMatrix free = counts(open, 0, cameras, backend);
-        const kernels::CountMatrix as_boxes = counts(boxes, 0, cameras, backend);
-        const kernels::CountMatrix as_meshes = counts(meshes, 0, cameras, backend);
+    for (const VisibilityBackend backend :
+         {VisibilityBackend::kEmbree, VisibilityBackend::kScalar}) {
+        const CountMatrix free = counts(open, 0, cameras, backend);
+        const CountMatrix as_boxes = counts(boxes, 0, cameras, backend);
+        const CountMatrix as_meshes = counts(meshes, 0, cameras, backend);
         EXPECT_EQ(as_meshes, as_boxes);
         int partly = 0, hidden = 0;  // the cameras test something
         for (int p = 0; p < as_boxes.cols(); ++p) {
@@ -155,17 +155,16 @@ TEST(VisibilityEngine, MixedSceneMapsElementsToGeometryIds) {
     EXPECT_EQ(engine.element_samples(3).excluded_geometry, 1);
     EXPECT_EQ(engine.element_samples(0).excluded_geometry, -1);
     EXPECT_EQ(engine.element_samples(2).excluded_geometry, -1);
-    EXPECT_EQ(engine.element_samples(3).points.size(), 54u);
+    EXPECT_EQ(engine.element_samples(3).size(), 54);
     // round(area 8.8 m2 x 16) mesh samples for C.
-    EXPECT_EQ(engine.element_samples(2).points.size(), 141u);
+    EXPECT_EQ(engine.element_samples(2).size(), 141);
 
     const std::vector<Eigen::Isometry3d> camera = {camera_at({0, 0, 0}, 0.0)};
-    const std::vector<kernels::TargetSamples> targets = {engine.element_samples(3)};
-    EXPECT_EQ(engine.visible_samples(targets, camera, kernels::CameraModel{})(0, 0), 0);
-    kernels::TargetSamples wrong = targets[0];
+    const std::vector<SurfaceSamples> targets = {engine.element_samples(3)};
+    EXPECT_EQ(engine.visible_samples(targets, camera, CameraModel{})(0, 0), 0);
+    SurfaceSamples wrong = targets[0];
     wrong.excluded_geometry = 3;
-    EXPECT_EQ(engine.visible_samples({&wrong, 1}, camera, kernels::CameraModel{})(0, 0),
-              9);
+    EXPECT_EQ(engine.visible_samples({&wrong, 1}, camera, CameraModel{})(0, 0), 9);
     EXPECT_THROW(engine.geometry_id(4), std::out_of_range);
 }
 
@@ -199,13 +198,13 @@ TEST(VisibilityEngine, DisplacingAMeshElementMovesItsSamples) {
     EXPECT_TRUE(bundle.actual.elements[1].pose.xyz.isApprox(window.pose.xyz + d));
 
     const VisibilityEngine nominal(bundle.nominal), actual(bundle.actual);
-    const kernels::TargetSamples before = nominal.element_samples(1);
-    const kernels::TargetSamples after = actual.element_samples(1);
-    ASSERT_EQ(before.points.size(), after.points.size());
-    ASSERT_EQ(before.points.size(), 62u);  // round(3.88 m2 x 16)
-    for (std::size_t i = 0; i < before.points.size(); ++i) {
-        EXPECT_LT((after.points[i] - before.points[i] - d).norm(), 1e-12) << i;
-        EXPECT_LT((after.normals[i] - before.normals[i]).norm(), 1e-12) << i;
+    const SurfaceSamples before = nominal.element_samples(1);
+    const SurfaceSamples after = actual.element_samples(1);
+    ASSERT_EQ(before.size(), after.size());
+    ASSERT_EQ(before.size(), 62);  // round(3.88 m2 x 16)
+    for (int i = 0; i < before.size(); ++i) {
+        EXPECT_LT((after.points.col(i) - before.points.col(i) - d).norm(), 1e-12) << i;
+        EXPECT_LT((after.normals.col(i) - before.normals.col(i)).norm(), 1e-12) << i;
     }
 
     const std::vector<ChangeEvidence> evidence = change_evidence(bundle, actual);
@@ -231,7 +230,7 @@ TEST(VisibilityEngine, MissingMeshElementEvidenceIsItsNominalMesh) {
     ASSERT_EQ(evidence[0].targets.size(), 1u);
     EXPECT_EQ(evidence[0].targets[0].points, nominal.element_samples(1).points);
     EXPECT_EQ(evidence[0].targets[0].excluded_geometry, -1);
-    EXPECT_EQ(evidence[0].targets[0].points.size(), 31u);  // round(1.92 m2 x 16)
+    EXPECT_EQ(evidence[0].targets[0].size(), 31);  // round(1.92 m2 x 16)
 }
 
 // Rotated and resized: the moved mesh is the box of the changed pose and size, corner
@@ -271,7 +270,7 @@ TEST(VisibilityEngine, BoxElementEvidenceIsUnchanged) {
     const VisibilityEngine actual(bundle.actual);
     const std::vector<ChangeEvidence> evidence = change_evidence(bundle, actual);
     ASSERT_EQ(evidence[0].targets.size(), 2u);
-    EXPECT_EQ(evidence[0].targets[0].points.size(), 54u);
+    EXPECT_EQ(evidence[0].targets[0].size(), 54);
     EXPECT_EQ(evidence[0].targets[0].excluded_geometry, 1);  // boxes "other", "pallet"
     EXPECT_EQ(evidence[0].targets[1].excluded_geometry, -1);
     EXPECT_EQ(evidence[0].targets[1].points, box_samples(oriented_box(pallet)).points);

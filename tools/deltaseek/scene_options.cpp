@@ -117,8 +117,8 @@ void add_backend_option(CLI::App& command, std::string& backend) {
         ->check(CLI::IsMember({"embree", "scalar"}));
 }
 
-kernels::Backend backend_named(const std::string& backend) {
-    return backend == "scalar" ? kernels::Backend::kScalar : kernels::Backend::kEmbree;
+VisibilityBackend backend_named(const std::string& backend) {
+    return from_string<VisibilityBackend>(backend);  // checked by add_backend_option
 }
 
 void add_out_file_option(CLI::App& command, std::string& out) {

@@ -36,7 +36,7 @@ int thread_count(int requested);
 // --camera NAME (camera_preset), --backend embree|scalar, --out FILE.
 void add_camera_option(CLI::App& command, std::string& camera);
 void add_backend_option(CLI::App& command, std::string& backend);
-kernels::Backend backend_named(const std::string& backend);
+VisibilityBackend backend_named(const std::string& backend);
 void add_out_file_option(CLI::App& command, std::string& out);
 
 struct Inputs {

@@ -13,6 +13,7 @@
 #include "deltaseek/scene_bundle.h"
 #include "deltaseek/sensor_poses.h"
 #include "deltaseek/visibility.h"
+#include "deltaseek/visibility_types.h"
 
 namespace deltaseek {
 
@@ -25,7 +26,7 @@ struct Capability {
     Eigen::MatrixXd visibility;          // counts.visibility(), the ratio view
     std::vector<int> admissible_counts;  // per change, scenario order
     std::vector<double> best;            // per change
-    kernels::KernelStats stats;
+    VisibilityStats stats;
 };
 
 // Poses done so far and in all, for a progress display.

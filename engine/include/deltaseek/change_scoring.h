@@ -7,10 +7,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "deltaseek/kernels/types.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/scene_bundle.h"
 #include "deltaseek/visibility.h"
+#include "deltaseek/visibility_types.h"
 
 namespace deltaseek {
 
@@ -19,7 +19,7 @@ namespace deltaseek {
 // Targets are element_target_samples(): a box's 54 samples, or a mesh's surface samples.
 struct ChangeEvidence {
     std::string change_id;
-    std::vector<kernels::TargetSamples> targets;
+    std::vector<SurfaceSamples> targets;
 };
 
 // Evidence of every change of the bundle's scenario, in scenario order, against
@@ -58,8 +58,8 @@ struct EvidenceCounts {
 EvidenceCounts score_evidence(const std::vector<ChangeEvidence>& evidence,
                               const VisibilityEngine& actual,
                               std::span<const Eigen::Isometry3d> cameras,
-                              const kernels::CameraModel& camera,
-                              kernels::KernelStats* stats = nullptr);
+                              const CameraModel& camera,
+                              VisibilityStats* stats = nullptr);
 
 // A scene's changes, ready to score from any camera poses: the actual scene's engine
 // and the change evidence, built once. Every query is const and thread-safe.
@@ -72,7 +72,7 @@ class ChangeScorer {
 
     EvidenceCounts score(std::span<const Eigen::Isometry3d> cameras,
                          const CameraIntrinsics& intrinsics,
-                         kernels::KernelStats* stats = nullptr) const;
+                         VisibilityStats* stats = nullptr) const;
 
   private:
     VisibilityEngine engine_;

@@ -8,11 +8,10 @@
 
 #include <Eigen/Geometry>
 
-#include "deltaseek/kernels/occlusion_kernel.h"
-#include "deltaseek/kernels/types.h"
 #include "deltaseek/mesh_io.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/scene.h"
+#include "deltaseek/visibility_types.h"
 
 namespace deltaseek {
 
@@ -26,12 +25,12 @@ inline constexpr double kAdmissibleVisibility = 0.05;
 // exact ratios such as 3/60 admissible whatever the rounding.
 bool is_admissible(double visibility, double threshold = kAdmissibleVisibility);
 
-// The element's paper-mode box in the kernels' terms.
-kernels::OrientedBox oriented_box(const Element& element);
+// The element's paper-mode box.
+OrientedBox oriented_box(const Element& element);
 
 // 54 samples of a box, world frame, outward unit normals, faces in the order +x, -x,
 // +y, -y, +z, -z.
-kernels::TargetSamples box_samples(const kernels::OrientedBox& box);
+SurfaceSamples box_samples(const OrientedBox& box);
 
 // The element's triangles, world frame: `file` (its mesh file as read) moved by
 // element.geometry.world_from_file.
@@ -44,15 +43,15 @@ TriangleMesh world_mesh(const Element& element, const TriangleMesh& file);
 // sample_mesh_surface samples of world_mesh(element, *file), excluded_geometry = -1
 // whatever own_geometry (a mesh may hide part of itself, see mesh_samples.h). `file` is
 // needed for a mesh element (std::invalid_argument naming the element when null) and
-// ignored otherwise. V is visible samples / points.size().
-kernels::TargetSamples element_target_samples(const Element& element, int own_geometry,
-                                              const TriangleMesh* file = nullptr);
+// ignored otherwise. V is visible samples / size().
+SurfaceSamples element_target_samples(const Element& element, int own_geometry,
+                                      const TriangleMesh* file = nullptr);
 
 // The camera model of docs/model.md §3 and §5 for these intrinsics.
-kernels::CameraModel camera_model(const CameraIntrinsics& intrinsics);
+CameraModel camera_model(const CameraIntrinsics& intrinsics);
 
 struct VisibilityOptions {
-    kernels::Backend backend = kernels::Backend::kEmbree;
+    VisibilityBackend backend = VisibilityBackend::kEmbree;
     int threads = 1;
 };
 
@@ -76,14 +75,15 @@ class VisibilityEngine {
 
     // Row t, column p: samples of targets[t] visible from cameras[p]. Throws
     // std::runtime_error naming the kernel status when the kernel refuses the input.
-    kernels::CountMatrix visible_samples(std::span<const kernels::TargetSamples> targets,
-                                         std::span<const Eigen::Isometry3d> cameras,
-                                         const kernels::CameraModel& camera,
-                                         kernels::KernelStats* stats = nullptr) const;
+    // One kernel call: the targets are converted to the kernels' layout once.
+    CountMatrix visible_samples(std::span<const SurfaceSamples> targets,
+                                std::span<const Eigen::Isometry3d> cameras,
+                                const CameraModel& camera,
+                                VisibilityStats* stats = nullptr) const;
 
     // element_target_samples() of scene element i: a box excludes its own geometry, a
     // mesh excludes nothing. std::out_of_range for a bad index.
-    kernels::TargetSamples element_samples(int element) const;
+    SurfaceSamples element_samples(int element) const;
 
     // The mesh file at `path` as read (file frame): one this engine's scene uses, or
     // another (the nominal mesh a change removed), read on first use and kept.
@@ -98,6 +98,7 @@ class VisibilityEngine {
     int mesh_count() const;  // elements entered as triangles
 
   private:
+    friend struct VisibilityKernelAccess;  // engine/src/visibility/kernel_types.h
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -150,7 +150,7 @@ std::vector<DetectionRecord> detect_along(const SceneBundle& bundle,
     std::vector<Source> sources;
     const std::vector<ChangeEvidence> split =
         split_sources(scorer.evidence(), bundle.scenario, sources);
-    const kernels::CameraModel camera = camera_model(options.camera);
+    const CameraModel camera = camera_model(options.camera);
 
     // One batch per sensor; column_of[v][k] is camera k of viewpoint v's column.
     const int viewpoints = static_cast<int>(trajectory.viewpoints.size());

@@ -86,7 +86,7 @@ void sense_continuously(ConfigurationResult& result, const StudyResult& study,
     const std::vector<Sample> samples =
         route_samples(result, study, robot, options.continuous);
     result.continuous_samples = static_cast<int>(samples.size());
-    const kernels::CameraModel camera = camera_model(options.camera);
+    const CameraModel camera = camera_model(options.camera);
 
     // One batch per camera: the chassis at every sample, the wrist wherever its
     // posture keeps the camera above the arm's minimum height.

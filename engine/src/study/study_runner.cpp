@@ -32,13 +32,13 @@ struct PlannerVisibility {
 PlannerVisibility planner_visibility(const SceneBundle& bundle, const PoseSet& poses,
                                      const StudyOptions& options) {
     const VisibilityEngine nominal(bundle.nominal, options.visibility);
-    std::vector<kernels::TargetSamples> targets;
+    std::vector<SurfaceSamples> targets;
     for (int e = 0; e < nominal.element_count(); ++e)
         targets.push_back(nominal.element_samples(e));
-    const kernels::CameraModel camera = camera_model(options.camera);
-    const kernels::CountMatrix chassis =
+    const CameraModel camera = camera_model(options.camera);
+    const CountMatrix chassis =
         nominal.visible_samples(targets, poses.cameras(Sensor::kChassis), camera);
-    const kernels::CountMatrix wrist =
+    const CountMatrix wrist =
         nominal.visible_samples(targets, poses.cameras(Sensor::kWrist), camera);
 
     PlannerVisibility v;
@@ -50,7 +50,7 @@ PlannerVisibility planner_visibility(const SceneBundle& bundle, const PoseSet& p
         const int chassis_column = poses.column(Sensor::kChassis, i);
         const int wrist_column = poses.column(Sensor::kWrist, i);
         for (int e = 0; e < elements; ++e) {
-            const double total = static_cast<double>(targets[e].points.size());
+            const double total = static_cast<double>(targets[e].size());
             v.chassis(e, i) = chassis(e, chassis_column) / total;
             if (wrist_column >= 0) v.wrist(e, i) = wrist(e, wrist_column) / total;
         }

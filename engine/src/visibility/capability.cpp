@@ -28,7 +28,7 @@ Capability sweep_capability(const SceneBundle& bundle, std::vector<SensorPose> p
     for (const SensorPose& pose : capability.poses)
         cameras.push_back(pose.world_from_camera);
     const std::vector<ChangeEvidence> evidence = change_evidence(bundle, actual);
-    const kernels::CameraModel model = camera_model(intrinsics);
+    const CameraModel model = camera_model(intrinsics);
     if (!progress) {
         capability.counts =
             score_evidence(evidence, actual, cameras, model, &capability.stats);
@@ -43,17 +43,14 @@ Capability sweep_capability(const SceneBundle& bundle, std::vector<SensorPose> p
         progress(0, static_cast<std::int64_t>(total));
         for (std::size_t begin = 0; begin < total; begin += batch) {
             const std::size_t size = std::min(batch, total - begin);
-            kernels::KernelStats stats;
+            VisibilityStats stats;
             const EvidenceCounts part = score_evidence(
                 evidence, actual, std::span(cameras).subspan(begin, size), model, &stats);
             const auto first = static_cast<Eigen::Index>(begin);
             const auto width = static_cast<Eigen::Index>(size);
             capability.counts.visible.middleCols(first, width) = part.visible;
             capability.counts.total.middleCols(first, width) = part.total;
-            capability.stats.candidate_samples += stats.candidate_samples;
-            capability.stats.surviving_samples += stats.surviving_samples;
-            capability.stats.rays += stats.rays;
-            capability.stats.rejected_targets += stats.rejected_targets;
+            capability.stats += stats;
             progress(static_cast<std::int64_t>(begin + size),
                      static_cast<std::int64_t>(total));
         }

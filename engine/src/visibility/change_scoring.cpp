@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include "deltaseek/change_scoring.h"
+#include "visibility/kernel_types.h"
 
 namespace deltaseek {
 namespace {
@@ -10,8 +11,8 @@ namespace {
 // The vacated (or removed) nominal element, box or mesh: nothing of it stands in the
 // actual scene, so every actual element may block it (excluded geometry -1). A mesh's
 // file is the one the actual engine has read (a displaced element keeps its file).
-kernels::TargetSamples vacated_samples(const Scene& nominal, const std::string& id,
-                                       const VisibilityEngine& actual) {
+SurfaceSamples vacated_samples(const Scene& nominal, const std::string& id,
+                               const VisibilityEngine& actual) {
     const Element& element = *nominal.find(id);
     const TriangleMesh* file = element.geometry.type == GeometryType::kMesh
                                    ? &actual.mesh_file(element.geometry.mesh_file)
@@ -68,22 +69,20 @@ Eigen::MatrixXd EvidenceCounts::visibility() const {
 EvidenceCounts score_evidence(const std::vector<ChangeEvidence>& evidence,
                               const VisibilityEngine& actual,
                               std::span<const Eigen::Isometry3d> cameras,
-                              const kernels::CameraModel& camera,
-                              kernels::KernelStats* stats) {
+                              const CameraModel& camera, VisibilityStats* stats) {
+    // Every change's targets in one kernel call, converted once.
     std::vector<kernels::TargetSamples> targets;
-    for (const ChangeEvidence& e : evidence) {
-        targets.insert(targets.end(), e.targets.begin(), e.targets.end());
-    }
-    const kernels::CountMatrix counts =
-        actual.visible_samples(targets, cameras, camera, stats);
+    for (const ChangeEvidence& e : evidence) append_kernel_samples(e.targets, targets);
+    const CountMatrix counts =
+        VisibilityKernelAccess::visible_samples(actual, targets, cameras, camera, stats);
     const auto changes = static_cast<Eigen::Index>(evidence.size());
     const auto poses = static_cast<Eigen::Index>(cameras.size());
     EvidenceCounts result{Eigen::MatrixXi::Zero(changes, poses),
                           Eigen::MatrixXi::Zero(changes, poses)};
     int row = 0;
     for (int c = 0; c < changes; ++c) {
-        for (const kernels::TargetSamples& target : evidence[c].targets) {
-            const int total = static_cast<int>(target.points.size());
+        for (const SurfaceSamples& target : evidence[c].targets) {
+            const int total = target.size();
             for (int p = 0; p < poses; ++p) {
                 const int visible = static_cast<int>(counts(row, p));
                 // visible / total > best_visible / best_total, exactly; the first
@@ -108,7 +107,7 @@ ChangeScorer::ChangeScorer(const SceneBundle& bundle, VisibilityOptions options)
 
 EvidenceCounts ChangeScorer::score(std::span<const Eigen::Isometry3d> cameras,
                                    const CameraIntrinsics& intrinsics,
-                                   kernels::KernelStats* stats) const {
+                                   VisibilityStats* stats) const {
     return score_evidence(evidence_, engine_, cameras, camera_model(intrinsics), stats);
 }
 

@@ -9,8 +9,8 @@
 
 namespace deltaseek {
 
-MeshSamples sample_mesh_surface(const TriangleMesh& mesh,
-                                const MeshSampleOptions& options) {
+SurfaceSamples sample_mesh_surface(const TriangleMesh& mesh,
+                                   const MeshSampleOptions& options) {
     const std::size_t n_tri = mesh.triangles.size();
     std::vector<double> area(n_tri);
     double total_area = 0.0;
@@ -21,7 +21,7 @@ MeshSamples sample_mesh_surface(const TriangleMesh& mesh,
                             .norm();
         total_area += area[i];
     }
-    MeshSamples samples;
+    SurfaceSamples samples;
     if (!(total_area > 0.0)) {
         samples.points.resize(3, 0);
         samples.normals.resize(3, 0);

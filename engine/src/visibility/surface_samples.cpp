@@ -11,19 +11,20 @@ bool is_admissible(double visibility, double threshold) {
     return visibility >= threshold - 1e-12;
 }
 
-kernels::OrientedBox oriented_box(const Element& element) {
-    kernels::OrientedBox box;
+OrientedBox oriented_box(const Element& element) {
+    OrientedBox box;
     box.center = element.pose.xyz;
     box.rotation = rotation_from_rpy(element.pose.rpy);
     box.half_extents = 0.5 * element.box_size();
     return box;
 }
 
-kernels::TargetSamples box_samples(const kernels::OrientedBox& box) {
+SurfaceSamples box_samples(const OrientedBox& box) {
     constexpr double kGrid[3] = {-2.0 / 3.0, 0.0, 2.0 / 3.0};
-    kernels::TargetSamples samples;
-    samples.points.reserve(kSamplesPerBox);
-    samples.normals.reserve(kSamplesPerBox);
+    SurfaceSamples samples;
+    samples.points.resize(3, kSamplesPerBox);
+    samples.normals.resize(3, kSamplesPerBox);
+    Eigen::Index column = 0;
     for (int axis = 0; axis < 3; ++axis) {
         const int u = (axis + 1) % 3;
         const int v = (axis + 2) % 3;
@@ -35,8 +36,9 @@ kernels::TargetSamples box_samples(const kernels::OrientedBox& box) {
                     local[axis] = side * box.half_extents[axis];
                     local[u] = a * box.half_extents[u];
                     local[v] = b * box.half_extents[v];
-                    samples.points.push_back(box.center + box.rotation * local);
-                    samples.normals.push_back(normal);
+                    samples.points.col(column) = box.center + box.rotation * local;
+                    samples.normals.col(column) = normal;
+                    ++column;
                 }
             }
         }
@@ -56,10 +58,10 @@ TriangleMesh world_mesh(const Element& element, const TriangleMesh& file) {
     return mesh;
 }
 
-kernels::TargetSamples element_target_samples(const Element& element, int own_geometry,
-                                              const TriangleMesh* file) {
+SurfaceSamples element_target_samples(const Element& element, int own_geometry,
+                                      const TriangleMesh* file) {
     if (element.geometry.type != GeometryType::kMesh) {
-        kernels::TargetSamples samples = box_samples(oriented_box(element));
+        SurfaceSamples samples = box_samples(oriented_box(element));
         samples.excluded_geometry = own_geometry;
         return samples;
     }
@@ -67,24 +69,17 @@ kernels::TargetSamples element_target_samples(const Element& element, int own_ge
         throw std::invalid_argument("element_target_samples: element '" + element.id +
                                     "' is a mesh and no mesh file was given");
     }
-    MeshSamples mesh;
+    SurfaceSamples samples;
     try {
-        mesh = sample_mesh_surface(world_mesh(element, *file));
+        samples = sample_mesh_surface(world_mesh(element, *file));
     } catch (const std::length_error& error) {
         throw InputError(element.geometry.mesh_file,
                          "element '" + element.id + "': " + error.what());
     }
-    if (mesh.points.cols() == 0) {  // V would be 0 / 0
+    if (samples.size() == 0) {  // V would be 0 / 0
         throw InputError(
             element.geometry.mesh_file,
             "element '" + element.id + "': the mesh has no triangle of any area");
-    }
-    kernels::TargetSamples samples;
-    samples.points.reserve(mesh.points.cols());
-    samples.normals.reserve(mesh.points.cols());
-    for (Eigen::Index i = 0; i < mesh.points.cols(); ++i) {
-        samples.points.push_back(mesh.points.col(i));
-        samples.normals.push_back(mesh.normals.col(i));
     }
     // mesh_samples.h: not convex, so the mesh stays among its own occluders; the
     // kernel's end clearance (docs/model.md §5.4) keeps a sample from hiding itself.
@@ -92,8 +87,8 @@ kernels::TargetSamples element_target_samples(const Element& element, int own_ge
     return samples;
 }
 
-kernels::CameraModel camera_model(const CameraIntrinsics& intrinsics) {
-    kernels::CameraModel model;
+CameraModel camera_model(const CameraIntrinsics& intrinsics) {
+    CameraModel model;
     model.tan_half_hfov = intrinsics.tan_half_hfov();
     model.tan_half_vfov = intrinsics.tan_half_vfov();
     model.near = intrinsics.near;

@@ -5,6 +5,7 @@
 
 #include "deltaseek/error.h"
 #include "deltaseek/visibility.h"
+#include "visibility/kernel_types.h"
 
 namespace deltaseek {
 
@@ -76,7 +77,7 @@ VisibilityEngine::VisibilityEngine(const Scene& scene,
         const Element& element = scene.elements[i];
         if (element.geometry.type == GeometryType::kMesh) continue;
         impl_->geometry_ids[i] = static_cast<int>(occluders.boxes.size());
-        occluders.boxes.push_back(oriented_box(element));
+        occluders.boxes.push_back(kernel_box(oriented_box(element)));
     }
     for (int i = 0; i < n; ++i) {
         const Element& element = scene.elements[i];
@@ -94,7 +95,7 @@ VisibilityEngine::VisibilityEngine(const Scene& scene,
     }
     impl_->mesh_count = static_cast<int>(occluders.meshes.size());
     kernels::KernelOptions kernel_options;
-    kernel_options.backend = options.backend;
+    kernel_options.backend = kernel_backend(options.backend);
     kernel_options.threads = options.threads;
     if (const auto status =
             kernels::OcclusionKernel::create(occluders, kernel_options, &impl_->kernel);
@@ -107,20 +108,33 @@ VisibilityEngine::~VisibilityEngine() = default;
 VisibilityEngine::VisibilityEngine(VisibilityEngine&&) noexcept = default;
 VisibilityEngine& VisibilityEngine::operator=(VisibilityEngine&&) noexcept = default;
 
-kernels::CountMatrix VisibilityEngine::visible_samples(
-    std::span<const kernels::TargetSamples> targets,
-    std::span<const Eigen::Isometry3d> cameras, const kernels::CameraModel& camera,
-    kernels::KernelStats* stats) const {
-    kernels::CountMatrix counts;
-    if (const auto status =
-            impl_->kernel->count_visible(targets, cameras, camera, &counts, stats);
+CountMatrix VisibilityKernelAccess::visible_samples(
+    const VisibilityEngine& engine, std::span<const kernels::TargetSamples> targets,
+    std::span<const Eigen::Isometry3d> cameras, const CameraModel& camera,
+    VisibilityStats* stats) {
+    CountMatrix counts;
+    kernels::KernelStats kernel_stats;
+    if (const auto status = engine.impl_->kernel->count_visible(
+            targets, cameras, kernel_camera(camera), &counts,
+            stats != nullptr ? &kernel_stats : nullptr);
         status != kernels::KernelStatus::kOk) {
         fail("OcclusionKernel::count_visible", status);
     }
+    if (stats != nullptr) *stats = visibility_stats(kernel_stats);
     return counts;
 }
 
-kernels::TargetSamples VisibilityEngine::element_samples(int element) const {
+CountMatrix VisibilityEngine::visible_samples(std::span<const SurfaceSamples> targets,
+                                              std::span<const Eigen::Isometry3d> cameras,
+                                              const CameraModel& camera,
+                                              VisibilityStats* stats) const {
+    std::vector<kernels::TargetSamples> kernel_targets;
+    append_kernel_samples(targets, kernel_targets);
+    return VisibilityKernelAccess::visible_samples(*this, kernel_targets, cameras, camera,
+                                                   stats);
+}
+
+SurfaceSamples VisibilityEngine::element_samples(int element) const {
     return element_target_samples(impl_->elements.at(element),
                                   impl_->geometry_ids.at(element),
                                   impl_->files.at(element));
