@@ -1,12 +1,14 @@
-// The outcome enums' names (MissReason, EvidenceSource, SensingVerdict): to_string gives
-// the word the reports write, from_string reads it back and rejects anything else
-// with an ArgumentError naming the enum and the value and listing the known words.
+// The outcome enums' names (MissReason, EvidenceSource, SensingVerdict, SourceRole):
+// to_string gives the word the reports write, from_string reads it back and rejects
+// anything else with an ArgumentError naming the enum and the value and listing the known
+// words.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "deltaseek/error.h"
 #include "deltaseek/replay.h"
+#include "deltaseek/scene_bundle.h"
 #include "deltaseek/study.h"
 #include "study/sensing_comparison.h"
 
@@ -46,6 +48,17 @@ TEST(OutcomeEnums, SensingVerdictRoundTrips) {
          {SensingVerdict::kHolds, SensingVerdict::kDoesNotHold,
           SensingVerdict::kNothingToRecover})
         EXPECT_EQ(from_string<SensingVerdict>(to_string(verdict)), verdict);
+}
+
+TEST(OutcomeEnums, SourceRoleRoundTrips) {
+    EXPECT_STREQ(to_string(SourceRole::kScene), "scene");
+    EXPECT_STREQ(to_string(SourceRole::kManifest), "manifest");
+    EXPECT_STREQ(to_string(SourceRole::kScenario), "scenario");
+    for (const SourceRole role :
+         {SourceRole::kScene, SourceRole::kManifest, SourceRole::kScenario})
+        EXPECT_EQ(from_string<SourceRole>(to_string(role)), role);
+    EXPECT_EQ(rejection<SourceRole>("robot"),
+              "SourceRole: unknown value 'robot' (known: scene, manifest, scenario)");
 }
 
 TEST(OutcomeEnums, UnknownWordsNameTheEnumAndTheKnownOnes) {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "deltaseek/from_string.h"
 #include "deltaseek/scenario.h"
 #include "deltaseek/scene.h"
 
@@ -19,9 +20,16 @@ struct StudyDefaults {
     double budget = 25.0;                       // route budget, metres
 };
 
+// What a file a bundle was read from is: the scene folder's scene.yaml (kScene,
+// "scene"), the manifest ("manifest") or the scenario ("scenario").
+enum class SourceRole { kScene, kManifest, kScenario };
+const char* to_string(SourceRole role);
+template <>
+SourceRole from_string<SourceRole>(std::string_view text);
+
 // A file a bundle was read from, for the provenance of its results.
 struct SourceFile {
-    std::string role;  // "scene" (scene.yaml), "manifest", "scenario"
+    SourceRole role = SourceRole::kManifest;
     std::string path;
 };
 

@@ -79,7 +79,7 @@ Provenance provenance_of(const std::string& command, const SceneBundle& bundle,
     Provenance provenance;
     provenance.command = command;
     for (const SourceFile& file : bundle.sources)
-        provenance.add_file(file.role, file.path);
+        provenance.add_file(to_string(file.role), file.path);
     std::vector<std::string> meshes;
     for (const Scene* scene : {&bundle.nominal, &bundle.actual}) {
         for (const Element& e : scene->elements) {

@@ -65,11 +65,11 @@ std::string default_robot_path() {
 SceneBundle load_scene_files(const std::string& manifest, const std::string& scenario) {
     SceneBundle bundle;
     bundle.nominal = load_manifest(manifest);
-    bundle.sources.push_back({"manifest", manifest});
+    bundle.sources.push_back({SourceRole::kManifest, manifest});
     bundle.name = fs::path(manifest).stem().string();
     if (!scenario.empty()) {
         bundle.scenario = load_scenario(scenario, bundle.nominal);
-        bundle.sources.push_back({"scenario", scenario});
+        bundle.sources.push_back({SourceRole::kScenario, scenario});
     }
     bundle.actual = apply_scenario(bundle.nominal, bundle.scenario);
     bundle.defaults.start = scene_centre(bundle.nominal);
@@ -88,7 +88,7 @@ SceneBundle load_scene_folder(const std::string& dir) {
     SceneBundle bundle = load_scene_files(
         relative("manifest"), root.has("scenario") ? relative("scenario") : "");
     bundle.name = root.string_or("name", fs::path(dir).filename().string());
-    bundle.sources.insert(bundle.sources.begin(), {"scene", path});
+    bundle.sources.insert(bundle.sources.begin(), {SourceRole::kScene, path});
     if (root.has("robot")) bundle.robot_path = relative("robot");
     if (const auto study = root.optional_map("study")) {
         if (study->has("room")) {
