@@ -16,17 +16,20 @@ TEST(MeshSamples, AreaWeightedAndDeterministic) {
     MeshSampleOptions options;
     options.per_square_metre = 10.0;
     const SurfaceSamples s = sample_mesh_surface(m, options);
-    ASSERT_EQ(s.points.cols(), 40);  // 4 m2 x 10 by hand
+    ASSERT_EQ(s.size(), 40);  // 4 m2 x 10 by hand
     int first = 0;
-    for (int i = 0; i < s.points.cols(); ++i) {
+    ASSERT_EQ(s.normals.size(), 40u);
+    ASSERT_EQ(s.triangle.size(), 40u);
+    EXPECT_EQ(s.excluded_geometry, -1);
+    for (int i = 0; i < s.size(); ++i) {
         first += s.triangle[i] == 0;
-        EXPECT_NEAR(s.normals.col(i).z(), 1.0, 1e-12);
-        EXPECT_NEAR(s.points(2, i), 0.0, 1e-12);
+        EXPECT_NEAR(s.normals[i].z(), 1.0, 1e-12);
+        EXPECT_NEAR(s.points[i].z(), 0.0, 1e-12);
     }
     EXPECT_EQ(first, 10);
     // Inside their triangles.
-    for (int i = 0; i < s.points.cols(); ++i) {
-        const Eigen::Vector3d p = s.points.col(i);
+    for (int i = 0; i < s.size(); ++i) {
+        const Eigen::Vector3d p = s.points[i];
         if (s.triangle[i] == 0) {
             EXPECT_GE(p.x(), 0.0);
             EXPECT_GE(p.y(), 0.0);
@@ -45,8 +48,8 @@ TEST(MeshSamples, MinimumAndEmpty) {
     TriangleMesh tiny;
     tiny.vertices = {{0, 0, 0}, {0.01, 0, 0}, {0, 0.01, 0}};
     tiny.triangles = {{0, 1, 2}};
-    EXPECT_EQ(sample_mesh_surface(tiny).points.cols(), 1);
-    EXPECT_EQ(sample_mesh_surface(TriangleMesh{}).points.cols(), 0);
+    EXPECT_EQ(sample_mesh_surface(tiny).size(), 1);
+    EXPECT_EQ(sample_mesh_surface(TriangleMesh{}).size(), 0);
 }
 
 // A triangle 1e6 m on a side would get 8e12 samples: refused before allocating them.
@@ -64,7 +67,7 @@ TEST(MeshSamples, RefusesMoreThanTheSampleLimit) {
     }
     // 250 m x 250 m at 16 a square metre stays within it.
     huge.vertices = {{0, 0, 0}, {250, 0, 0}, {0, 250, 0}};
-    EXPECT_EQ(sample_mesh_surface(huge).points.cols(), 500000);
+    EXPECT_EQ(sample_mesh_surface(huge).size(), 500000);
 }
 
 }  // namespace

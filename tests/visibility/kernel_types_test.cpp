@@ -27,8 +27,8 @@ TEST(KernelTypes, SamplesKeepEveryColumnAndTheExcludedGeometry) {
     ASSERT_EQ(k.normals.size(), static_cast<std::size_t>(kSamplesPerBox));
     EXPECT_EQ(k.excluded_geometry, 7);
     for (int i = 0; i < samples.size(); ++i) {
-        EXPECT_EQ(k.points[i], Eigen::Vector3d(samples.points.col(i))) << i;
-        EXPECT_EQ(k.normals[i], Eigen::Vector3d(samples.normals.col(i))) << i;
+        EXPECT_EQ(k.points[i], samples.points[i]) << i;
+        EXPECT_EQ(k.normals[i], samples.normals[i]) << i;
     }
     EXPECT_TRUE(kernel_samples(SurfaceSamples{}).points.empty());
 

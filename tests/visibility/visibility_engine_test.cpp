@@ -203,8 +203,8 @@ TEST(VisibilityEngine, DisplacingAMeshElementMovesItsSamples) {
     ASSERT_EQ(before.size(), after.size());
     ASSERT_EQ(before.size(), 62);  // round(3.88 m2 x 16)
     for (int i = 0; i < before.size(); ++i) {
-        EXPECT_LT((after.points.col(i) - before.points.col(i) - d).norm(), 1e-12) << i;
-        EXPECT_LT((after.normals.col(i) - before.normals.col(i)).norm(), 1e-12) << i;
+        EXPECT_LT((after.points[i] - before.points[i] - d).norm(), 1e-12) << i;
+        EXPECT_LT((after.normals[i] - before.normals[i]).norm(), 1e-12) << i;
     }
 
     const std::vector<ChangeEvidence> evidence = change_evidence(bundle, actual);

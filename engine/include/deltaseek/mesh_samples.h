@@ -19,19 +19,18 @@ struct MeshSampleOptions {
     int min_samples = 1;  // a mesh with any area gets at least this many
 };
 
-// Surface samples of a mesh (SurfaceSamples): column i of `points` is a point on the
-// surface (metres, the mesh's frame), column i of `normals` the unit normal of the
-// triangle it lies on (outward for counter-clockwise triangles), triangle[i] that
-// triangle; excluded_geometry is -1. Area-weighted and deterministic: the total is
-// round(area * per_square_metre) (at least min_samples), shared out over the triangles by
-// cumulative area, and within a triangle the points follow a fixed low-discrepancy (R2)
-// sequence; the same mesh always gives the same samples, in triangle order. Triangles of
-// zero area get none. Unlike a box, a mesh target is not convex: it stays in its own
-// occluder set (a wall's reveal can hide part of its face), so a caller tests
-// visibility of these samples against every mesh including the target's own,
-// with the usual end clearance (docs/model.md §5.4) keeping a sample from
-// hiding itself. Thread-safe. Throws std::length_error, giving the count and the
-// limit, when the total would exceed kMaxMeshSamples.
+// Surface samples of a mesh (SurfaceSamples): points[i] is a point on the surface
+// (metres, the mesh's frame), normals[i] the unit normal of the triangle it lies on
+// (outward for counter-clockwise triangles), triangle[i] that triangle; excluded_geometry
+// is -1. Area-weighted and deterministic: the total is round(area * per_square_metre) (at
+// least min_samples), shared out over the triangles by cumulative area, and within a
+// triangle the points follow a fixed low-discrepancy (R2) sequence; the same mesh always
+// gives the same samples, in triangle order. Triangles of zero area get none. Unlike a
+// box, a mesh target is not convex: it stays in its own occluder set (a wall's reveal can
+// hide part of its face), so a caller tests visibility of these samples against every
+// mesh including the target's own, with the usual end clearance (docs/model.md §5.4)
+// keeping a sample from hiding itself. Thread-safe. Throws std::length_error, giving the
+// count and the limit, when the total would exceed kMaxMeshSamples.
 SurfaceSamples sample_mesh_surface(const TriangleMesh& mesh,
                                    const MeshSampleOptions& options = {});
 

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -19,18 +20,19 @@ struct OrientedBox {
     Eigen::Vector3d half_extents = Eigen::Vector3d::Zero();
 };
 
-// Surface samples of one target: column i of `points` is a point on its surface
-// (metres), column i of `normals` the unit outward normal there. `excluded_geometry`
-// is the occluder geometry id that never blocks these samples (a box target's own
-// geometry, VisibilityEngine::geometry_id), or -1 for none. `triangle` is, for samples
-// of a mesh (sample_mesh_surface), the triangle each lies on; empty for a box.
+// Surface samples of one target: points[i] is a point on its surface (metres),
+// normals[i] the unit outward normal there (the kernels' layout, so a conversion is a
+// plain copy). `excluded_geometry` is the occluder geometry id that never blocks these
+// samples (a box target's own geometry, VisibilityEngine::geometry_id), or -1 for none.
+// `triangle` is, for samples of a mesh (sample_mesh_surface), the triangle each lies
+// on; empty for a box.
 struct SurfaceSamples {
-    Eigen::Matrix3Xd points;
-    Eigen::Matrix3Xd normals;
-    Eigen::VectorXi triangle;
+    std::vector<Eigen::Vector3d> points;
+    std::vector<Eigen::Vector3d> normals;
+    std::vector<int> triangle;
     int excluded_geometry = -1;
 
-    int size() const { return static_cast<int>(points.cols()); }
+    int size() const { return static_cast<int>(points.size()); }
 };
 
 // Pinhole frustum in the camera body frame (+x optical axis, +y left, +z up) and the

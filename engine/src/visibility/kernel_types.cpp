@@ -6,22 +6,8 @@
 
 namespace deltaseek {
 
-// The samples' columns are copied as whole blocks: an Eigen::Vector3d is three packed
-// doubles, like a column of a Matrix3Xd.
-static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double));
 // visible_samples hands its CountMatrix to the kernel as it is.
 static_assert(std::is_same_v<CountMatrix, kernels::CountMatrix>);
-
-namespace {
-
-std::vector<Eigen::Vector3d> columns(const Eigen::Matrix3Xd& matrix) {
-    std::vector<Eigen::Vector3d> out(static_cast<std::size_t>(matrix.cols()));
-    Eigen::Map<Eigen::Matrix3Xd>(out.empty() ? nullptr : out.front().data(), 3,
-                                 matrix.cols()) = matrix;
-    return out;
-}
-
-}  // namespace
 
 VisibilityStats& VisibilityStats::operator+=(const VisibilityStats& other) {
     candidate_samples += other.candidate_samples;
@@ -46,7 +32,7 @@ kernels::OrientedBox kernel_box(const OrientedBox& box) {
 }
 
 kernels::TargetSamples kernel_samples(const SurfaceSamples& samples) {
-    return {columns(samples.points), columns(samples.normals), samples.excluded_geometry};
+    return {samples.points, samples.normals, samples.excluded_geometry};
 }
 
 kernels::CameraModel kernel_camera(const CameraModel& camera) {

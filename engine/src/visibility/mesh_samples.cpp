@@ -22,12 +22,7 @@ SurfaceSamples sample_mesh_surface(const TriangleMesh& mesh,
         total_area += area[i];
     }
     SurfaceSamples samples;
-    if (!(total_area > 0.0)) {
-        samples.points.resize(3, 0);
-        samples.normals.resize(3, 0);
-        samples.triangle.resize(0);
-        return samples;
-    }
+    if (!(total_area > 0.0)) return samples;
     const double estimate = total_area * options.per_square_metre;
     if (!(estimate <= kMaxMeshSamples)) {  // before lround, which a huge area overflows
         char text[160];
@@ -38,8 +33,8 @@ SurfaceSamples sample_mesh_surface(const TriangleMesh& mesh,
         throw std::length_error(text);
     }
     const long total = std::max<long>(options.min_samples, std::lround(estimate));
-    samples.points.resize(3, total);
-    samples.normals.resize(3, total);
+    samples.points.resize(total);
+    samples.normals.resize(total);
     samples.triangle.resize(total);
     // Cumulative rounding: triangle i gets round(C_i) - round(C_{i-1}) samples, C the
     // running area share, so the counts add up to `total` exactly.
@@ -67,14 +62,14 @@ SurfaceSamples sample_mesh_surface(const TriangleMesh& mesh,
                 u = 1.0 - u;
                 v = 1.0 - v;
             }
-            samples.points.col(column) = a + u * e1 + v * e2;
-            samples.normals.col(column) = normal;
+            samples.points[column] = a + u * e1 + v * e2;
+            samples.normals[column] = normal;
             samples.triangle[column] = static_cast<int>(i);
         }
     }
-    samples.points.conservativeResize(3, column);
-    samples.normals.conservativeResize(3, column);
-    samples.triangle.conservativeResize(column);
+    samples.points.resize(column);
+    samples.normals.resize(column);
+    samples.triangle.resize(column);
     return samples;
 }
 

@@ -22,9 +22,8 @@ OrientedBox oriented_box(const Element& element) {
 SurfaceSamples box_samples(const OrientedBox& box) {
     constexpr double kGrid[3] = {-2.0 / 3.0, 0.0, 2.0 / 3.0};
     SurfaceSamples samples;
-    samples.points.resize(3, kSamplesPerBox);
-    samples.normals.resize(3, kSamplesPerBox);
-    Eigen::Index column = 0;
+    samples.points.reserve(kSamplesPerBox);
+    samples.normals.reserve(kSamplesPerBox);
     for (int axis = 0; axis < 3; ++axis) {
         const int u = (axis + 1) % 3;
         const int v = (axis + 2) % 3;
@@ -36,9 +35,8 @@ SurfaceSamples box_samples(const OrientedBox& box) {
                     local[axis] = side * box.half_extents[axis];
                     local[u] = a * box.half_extents[u];
                     local[v] = b * box.half_extents[v];
-                    samples.points.col(column) = box.center + box.rotation * local;
-                    samples.normals.col(column) = normal;
-                    ++column;
+                    samples.points.push_back(box.center + box.rotation * local);
+                    samples.normals.push_back(normal);
                 }
             }
         }
