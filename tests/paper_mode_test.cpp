@@ -40,7 +40,7 @@ TEST(PaperMode, WristCameraHeights) {
 TEST(PaperMode, ChassisPoseCountsPerChange) {
     const CandidateSet candidates =
         generate_candidates(hall_b().scene.nominal, hall_b().candidates());
-    for (const auto backend : {kernels::Backend::kEmbree, kernels::Backend::kScalar}) {
+    for (const auto backend : {VisibilityBackend::kEmbree, VisibilityBackend::kScalar}) {
         const VisibilityEngine actual(hall_b().scene.actual, {backend, 2});
         const Capability chassis =
             sweep_capability(hall_b().scene, hall_b().robot, candidates, Sensor::kChassis,
@@ -76,9 +76,9 @@ TEST(PaperMode, StudyRoutes) {
         EXPECT_EQ(chassis.outcomes[c].detected, chassis_seen[c])
             << chassis.outcomes[c].change_id;
     }
-    EXPECT_EQ(chassis.outcomes[2].miss, "capability");  // H1
-    EXPECT_EQ(chassis.outcomes[3].miss, "capability");  // H2
-    EXPECT_EQ(chassis.outcomes[5].miss, "routing");     // I2: 14 admissible poses
+    EXPECT_EQ(chassis.outcomes[2].miss, MissReason::kCapability);  // H1
+    EXPECT_EQ(chassis.outcomes[3].miss, MissReason::kCapability);  // H2
+    EXPECT_EQ(chassis.outcomes[5].miss, MissReason::kRouting);  // I2: 14 admissible poses
     EXPECT_NEAR(*chassis.outcomes[0].distance, 14.203, 1e-3);
     ASSERT_TRUE(study.median_wrist && study.median_chassis);
     EXPECT_NEAR(*study.median_wrist, 6.0, 0.05);

@@ -102,12 +102,12 @@ TEST(CoreEngine, ScoresElementsByIdAsTheVisibilityEngineDoes) {
     ASSERT_EQ(counts.changes(), 2);
 
     const VisibilityEngine direct(engine.bundle().actual);
-    const std::vector<kernels::TargetSamples> targets{direct.element_samples(0),
-                                                      direct.element_samples(3)};
-    const kernels::CountMatrix expected =
+    const std::vector<SurfaceSamples> targets{direct.element_samples(0),
+                                              direct.element_samples(3)};
+    const CountMatrix expected =
         direct.visible_samples(targets, cameras, camera_model(engine.camera()));
     EXPECT_EQ(counts.visible, expected.cast<int>());
-    EXPECT_EQ(counts.total(0, 0), static_cast<int>(targets[0].points.size()));
+    EXPECT_EQ(counts.total(0, 0), targets[0].size());
 }
 
 void expect_argument_error(const std::function<void()>& call, const std::string& what) {

@@ -8,10 +8,10 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "deltaseek/kernels/types.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/scene_bundle.h"
 #include "deltaseek/visibility.h"
+#include "deltaseek/visibility_types.h"
 
 namespace deltaseek {
 
@@ -20,7 +20,7 @@ namespace deltaseek {
 // Targets are element_target_samples(): a box's 54 samples, or a mesh's surface samples.
 struct ChangeEvidence {
     std::string change_id;
-    std::vector<kernels::TargetSamples> targets;
+    std::vector<SurfaceSamples> targets;
 };
 
 // Evidence of every change of the bundle's scenario, in scenario order, against
@@ -59,8 +59,8 @@ struct EvidenceCounts {
 EvidenceCounts score_evidence(const std::vector<ChangeEvidence>& evidence,
                               const VisibilityEngine& actual,
                               std::span<const Eigen::Isometry3d> cameras,
-                              const kernels::CameraModel& camera,
-                              kernels::KernelStats* stats = nullptr);
+                              const CameraModel& camera,
+                              VisibilityStats* stats = nullptr);
 
 // A scene's changes, ready to score from any camera poses: the actual scene's engine
 // and the change evidence, built and prepared for the kernel once (a call with one
@@ -75,12 +75,13 @@ class ChangeScorer {
 
     EvidenceCounts score(std::span<const Eigen::Isometry3d> cameras,
                          const CameraIntrinsics& intrinsics,
-                         kernels::KernelStats* stats = nullptr) const;
+                         VisibilityStats* stats = nullptr) const;
 
   private:
     VisibilityEngine engine_;
     std::vector<ChangeEvidence> evidence_;
-    std::shared_ptr<const kernels::PreparedTargetSet> prepared_;  // evidence_'s targets
+    struct PreparedEvidence;  // evidence_'s targets, laid out for the kernel once
+    std::shared_ptr<const PreparedEvidence> prepared_;
 };
 
 }  // namespace deltaseek

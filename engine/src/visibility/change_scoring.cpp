@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include "deltaseek/change_scoring.h"
+#include "visibility/kernel_types.h"
 
 namespace deltaseek {
 namespace {
@@ -10,8 +11,8 @@ namespace {
 // The vacated (or removed) nominal element, box or mesh: nothing of it stands in the
 // actual scene, so every actual element may block it (excluded geometry -1). A mesh's
 // file is the one the actual engine has read (a displaced element keeps its file).
-kernels::TargetSamples vacated_samples(const Scene& nominal, const std::string& id,
-                                       const VisibilityEngine& actual) {
+SurfaceSamples vacated_samples(const Scene& nominal, const std::string& id,
+                               const VisibilityEngine& actual) {
     const Element& element = *nominal.find(id);
     const TriangleMesh* file = element.geometry.type == GeometryType::kMesh
                                    ? &actual.mesh_file(element.geometry.mesh_file)
@@ -67,27 +68,26 @@ Eigen::MatrixXd EvidenceCounts::visibility() const {
 
 namespace {
 
-// Every target of every change, in evidence order: the rows of one kernel call.
+// Every target of every change, in evidence order, in the kernels' layout: the rows of
+// one kernel call.
 std::vector<kernels::TargetSamples> all_targets(
     const std::vector<ChangeEvidence>& evidence) {
     std::vector<kernels::TargetSamples> targets;
-    for (const ChangeEvidence& e : evidence) {
-        targets.insert(targets.end(), e.targets.begin(), e.targets.end());
-    }
+    for (const ChangeEvidence& e : evidence) append_kernel_samples(e.targets, targets);
     return targets;
 }
 
 // Per change and pose, the target with the largest V among its rows of `counts`.
 EvidenceCounts best_target_counts(const std::vector<ChangeEvidence>& evidence,
-                                  const kernels::CountMatrix& counts) {
+                                  const CountMatrix& counts) {
     const auto changes = static_cast<Eigen::Index>(evidence.size());
     const auto poses = counts.cols();
     EvidenceCounts result{Eigen::MatrixXi::Zero(changes, poses),
                           Eigen::MatrixXi::Zero(changes, poses)};
     int row = 0;
     for (int c = 0; c < changes; ++c) {
-        for (const kernels::TargetSamples& target : evidence[c].targets) {
-            const int total = static_cast<int>(target.points.size());
+        for (const SurfaceSamples& target : evidence[c].targets) {
+            const int total = target.size();
             for (int p = 0; p < poses; ++p) {
                 const int visible = static_cast<int>(counts(row, p));
                 // visible / total > best_visible / best_total, exactly; the first
@@ -112,23 +112,28 @@ EvidenceCounts best_target_counts(const std::vector<ChangeEvidence>& evidence,
 EvidenceCounts score_evidence(const std::vector<ChangeEvidence>& evidence,
                               const VisibilityEngine& actual,
                               std::span<const Eigen::Isometry3d> cameras,
-                              const kernels::CameraModel& camera,
-                              kernels::KernelStats* stats) {
+                              const CameraModel& camera, VisibilityStats* stats) {
     return best_target_counts(
-        evidence, actual.visible_samples(all_targets(evidence), cameras, camera, stats));
+        evidence, VisibilityKernelAccess::visible_samples(actual, all_targets(evidence),
+                                                          cameras, camera, stats));
 }
+
+struct ChangeScorer::PreparedEvidence {
+    std::shared_ptr<const kernels::PreparedTargetSet> targets;
+};
 
 ChangeScorer::ChangeScorer(const SceneBundle& bundle, VisibilityOptions options)
     : engine_(bundle.actual, options),
       evidence_(change_evidence(bundle, engine_)),
-      prepared_(engine_.prepare(all_targets(evidence_))) {}
+      prepared_(std::make_shared<const PreparedEvidence>(PreparedEvidence{
+          VisibilityKernelAccess::prepare(engine_, all_targets(evidence_))})) {}
 
 EvidenceCounts ChangeScorer::score(std::span<const Eigen::Isometry3d> cameras,
                                    const CameraIntrinsics& intrinsics,
-                                   kernels::KernelStats* stats) const {
-    return best_target_counts(
-        evidence_,
-        engine_.visible_samples(*prepared_, cameras, camera_model(intrinsics), stats));
+                                   VisibilityStats* stats) const {
+    return best_target_counts(evidence_, VisibilityKernelAccess::visible_samples(
+                                             engine_, *prepared_->targets, cameras,
+                                             camera_model(intrinsics), stats));
 }
 
 }  // namespace deltaseek

@@ -20,13 +20,13 @@ PlannerVisibility planner_visibility(const Scene& nominal, const PoseSet& poses,
                                      const CameraIntrinsics& intrinsics,
                                      const VisibilityOptions& options) {
     const VisibilityEngine engine(nominal, options);
-    std::vector<kernels::TargetSamples> targets;
+    std::vector<SurfaceSamples> targets;
     for (int e = 0; e < engine.element_count(); ++e)
         targets.push_back(engine.element_samples(e));
-    const kernels::CameraModel camera = camera_model(intrinsics);
-    const kernels::CountMatrix chassis =
+    const CameraModel camera = camera_model(intrinsics);
+    const CountMatrix chassis =
         engine.visible_samples(targets, poses.cameras(Sensor::kChassis), camera);
-    const kernels::CountMatrix wrist =
+    const CountMatrix wrist =
         engine.visible_samples(targets, poses.cameras(Sensor::kWrist), camera);
 
     PlannerVisibility v;
@@ -38,7 +38,7 @@ PlannerVisibility planner_visibility(const Scene& nominal, const PoseSet& poses,
         const int chassis_column = poses.column(Sensor::kChassis, i);
         const int wrist_column = poses.column(Sensor::kWrist, i);
         for (int e = 0; e < elements; ++e) {
-            const double total = static_cast<double>(targets[e].points.size());
+            const double total = static_cast<double>(targets[e].size());
             v.chassis(e, i) = chassis(e, chassis_column) / total;
             if (wrist_column >= 0) v.wrist(e, i) = wrist(e, wrist_column) / total;
         }
