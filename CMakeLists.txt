@@ -15,6 +15,7 @@ option(DELTASEEK_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVE
 option(DELTASEEK_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_TOP_LEVEL})
 option(DELTASEEK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DELTASEEK_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; tools/scripts/run_fuzz.sh)" OFF)
+option(DELTASEEK_PYTHON "Build the Python module when pybind11 is found (docs/python.md)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
@@ -163,6 +164,37 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/deltaseekConfigVersion.cm
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/deltaseekConfig.cmake
   ${PROJECT_BINARY_DIR}/deltaseekConfigVersion.cmake DESTINATION ${DELTASEEK_INSTALL_CMAKEDIR})
+
+# The Python module `deltaseek` (python/, docs/python.md): when pybind11 and a python3 with
+# its development files are found. Not in the sanitizer builds: python3 cannot load a
+# module that needs the sanitizer runtimes.
+if(DELTASEEK_PYTHON AND (DELTASEEK_SANITIZE OR DELTASEEK_FUZZ))
+  message(STATUS "deltaseek: Python module off (sanitizer build)")
+elseif(DELTASEEK_PYTHON)
+  # The first python3 that has numpy (the module's run-time need): a pyenv or venv
+  # python3 first on PATH may lack it while Debian's /usr/bin/python3 has it.
+  if(NOT Python_EXECUTABLE)
+    find_program(deltaseek_path_python3 NAMES python3)
+    foreach(candidate ${deltaseek_path_python3} /usr/bin/python3)
+      execute_process(COMMAND ${candidate} -c "import numpy"
+        RESULT_VARIABLE deltaseek_numpy_missing OUTPUT_QUIET ERROR_QUIET)
+      if(deltaseek_numpy_missing EQUAL 0)
+        set(Python_EXECUTABLE ${candidate} CACHE FILEPATH "python3 of the deltaseek module")
+        break()
+      endif()
+    endforeach()
+  endif()
+  find_package(Python 3.8 COMPONENTS Interpreter Development.Module)
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.6 CONFIG)
+  endif()
+  if(pybind11_FOUND)
+    add_subdirectory(python)
+  else()
+    message(STATUS "deltaseek: Python module off (pybind11 not found)")
+  endif()
+endif()
 
 if(DELTASEEK_BUILD_TESTS)
   enable_testing()

@@ -77,3 +77,30 @@ if(NOT DELTASEEK_SANITIZE AND NOT DELTASEEK_FUZZ)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
   set_tests_properties(Consumer.InstalledPackage PROPERTIES TIMEOUT 300)
 endif()
+
+# The Python module's tests (tests/python, pytest) against the module in the build tree,
+# with the CLI for the cross-checks and the build folder for the install check. Skipped,
+# with the reason, when the module or pytest is missing. Not in the sanitizer builds
+# (the module is not built there).
+if(NOT DELTASEEK_SANITIZE AND NOT DELTASEEK_FUZZ)
+  set(deltaseek_python_skip "")
+  if(NOT TARGET deltaseek_python)
+    set(deltaseek_python_skip "pybind11 not found (apt-get install python3-pybind11 python3-dev) or DELTASEEK_PYTHON=OFF")
+  else()
+    execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy"
+      RESULT_VARIABLE deltaseek_pytest_missing OUTPUT_QUIET ERROR_QUIET)
+    if(NOT deltaseek_pytest_missing EQUAL 0)
+      set(deltaseek_python_skip "pytest or numpy not found for ${Python_EXECUTABLE} (apt-get install python3-pytest python3-numpy)")
+    endif()
+  endif()
+  if(deltaseek_python_skip STREQUAL "")
+    add_test(NAME Python.pytest
+      COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(Python.pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
+      "PYTHONPATH=${DELTASEEK_PYTHON_DIR};DELTASEEK_CLI=$<TARGET_FILE:deltaseek_cli>;DELTASEEK_BUILD_DIR=${PROJECT_BINARY_DIR};DELTASEEK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  else()
+    message(STATUS "deltaseek: Python.pytest skipped: ${deltaseek_python_skip}")
+    add_test(NAME Python.pytest COMMAND sh -c "echo 'skipped: ${deltaseek_python_skip}'; exit 77")
+    set_tests_properties(Python.pytest PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endif()

@@ -1,0 +1,30 @@
+"""deltaseek: exact visibility of scene changes from camera poses, drivable distances
+and route planning, as a scoring backend for view planners (docs/python.md).
+
+    import deltaseek
+    engine = deltaseek.Engine.from_scene_folder(deltaseek.default_scene_dir())
+    counts = engine.score_changes(engine.candidate_poses().chassis)
+    print(counts.admissible().sum(axis=1))   # [30 23  0  0 10 14 16 29]
+"""
+
+import os as _os
+
+from . import _install
+
+
+def _use_installed_scenes() -> None:
+    # An installed package finds the installed share/deltaseek through
+    # DELTASEEK_DATA_DIR (set here for this process and its children) unless the
+    # user set it; the build tree leaves it alone.
+    if _os.environ.get("DELTASEEK_DATA_DIR") or _install.DATA_DIR is None:
+        return
+    here = _os.path.dirname(_os.path.abspath(__file__))
+    data = _os.path.normpath(_os.path.join(here, _install.DATA_DIR))
+    if _os.path.isdir(_os.path.join(data, "hall_b")):
+        _os.environ["DELTASEEK_DATA_DIR"] = data
+
+
+_use_installed_scenes()
+
+from ._core import *  # noqa: E402,F401,F403
+from ._core import __version__  # noqa: E402,F401
