@@ -251,9 +251,9 @@ void bind_enums(py::module_& m) {
         .value("WRIST", Sensor::kWrist, "the eye-in-hand camera on the arm's flange");
     py::enum_<Configuration>(m, "Configuration",
                              "Which cameras a route may use (docs/model.md section 7).")
-        .value("CHASSIS", Configuration::kChassis)
-        .value("WRIST", Configuration::kWrist)
-        .value("BOTH", Configuration::kBoth);
+        .value("CHASSIS", Configuration::kChassis, "the chassis camera only")
+        .value("WRIST", Configuration::kWrist, "the wrist camera only")
+        .value("BOTH", Configuration::kBoth, "both cameras at every station");
 }
 
 void bind_options(py::module_& m) {
@@ -469,8 +469,9 @@ void bind_results(py::module_& m) {
         .def_readonly("aspect", &CameraIntrinsics::aspect, "width / height")
         .def_readonly("near", &CameraIntrinsics::near, "near plane, metres")
         .def_readonly("far", &CameraIntrinsics::far, "axial far cutoff, metres")
-        .def("tan_half_hfov", &CameraIntrinsics::tan_half_hfov)
-        .def("tan_half_vfov", &CameraIntrinsics::tan_half_vfov);
+        .def("tan_half_hfov", &CameraIntrinsics::tan_half_hfov, "tan(hfov / 2)")
+        .def("tan_half_vfov", &CameraIntrinsics::tan_half_vfov,
+             "tan_half_hfov() / aspect");
 
     py::class_<CameraEnvelope>(m, "CameraEnvelope",
                                "The highest world z a camera sees at its far cutoff.")
@@ -485,17 +486,18 @@ void bind_results(py::module_& m) {
         .def_readonly("numeric_reach", &CameraEnvelope::numeric_reach,
                       "max z over samples of the far-plane edges, metres");
     py::class_<HeightChange>(m, "HeightChange", "A change by the height of its element.")
-        .def_readonly("id", &HeightChange::id)
+        .def_readonly("id", &HeightChange::id, "the change id")
         .def_readonly("bottom", &HeightChange::bottom, "lowest z of its box, metres")
         .def_readonly("above_chassis", &HeightChange::above_chassis,
                       "bottom - chassis reach, metres");
     py::class_<EnvelopeReport>(m, "EnvelopeReport",
                                "The vertical envelope of both cameras (docs/model.md "
                                "section 8). Metres.")
-        .def_readonly("far", &EnvelopeReport::far)
+        .def_readonly("far", &EnvelopeReport::far,
+                      "the camera's axial far cutoff, metres")
         .def_readonly("ceiling", &EnvelopeReport::ceiling,
                       "lowest underside of the ceiling elements; None when none")
-        .def_readonly("chassis", &EnvelopeReport::chassis)
+        .def_readonly("chassis", &EnvelopeReport::chassis, "the chassis camera")
         .def_readonly("wrist", &EnvelopeReport::wrist, "one per posture")
         .def_readonly("wrist_reach", &EnvelopeReport::wrist_reach, "max over postures")
         .def_readonly(
@@ -503,7 +505,8 @@ void bind_results(py::module_& m) {
             "ceiling - chassis reach: seen by the wrist only; None without ceiling")
         .def_readonly("numeric_max_error", &EnvelopeReport::numeric_max_error,
                       "max |reach - numeric_reach|")
-        .def_readonly("height_changes", &EnvelopeReport::height_changes);
+        .def_readonly("height_changes", &EnvelopeReport::height_changes,
+                      "the height-class changes of the scenario");
 
     py::class_<DistanceField>(m, "DistanceField",
                               "The drivable distance from a source to every grid cell.")
@@ -566,9 +569,11 @@ void bind_results(py::module_& m) {
         .def_readonly("unreachable_viewpoints", &RouteResult::unreachable_viewpoints,
                       "viewpoints with no drivable distance from the start, ascending");
     py::class_<PlannedRoute>(m, "PlannedRoute", "A planned route and what it cost.")
-        .def_readonly("planner", &PlannedRoute::planner)
-        .def_readonly("configuration", &PlannedRoute::configuration)
-        .def_readonly("route", &PlannedRoute::route)
+        .def_readonly("planner", &PlannedRoute::planner, "the planner's name")
+        .def_readonly("configuration", &PlannedRoute::configuration,
+                      "the cameras the route uses")
+        .def_readonly("route", &PlannedRoute::route,
+                      "stations (viewpoint indices) and budget used")
         .def_readonly("legs", &PlannedRoute::legs, "legs[i] ends at station i")
         .def_property_readonly(
             "station_xy",
@@ -582,8 +587,8 @@ void bind_results(py::module_& m) {
         "The 2-D occupancy grid of the nominal scene (docs/model.md "
         "section 6). Cell (row, col) has its centre at origin + "
         "(col, row) * resolution.")
-        .def_property_readonly("rows", &OccupancyGrid::rows)
-        .def_property_readonly("cols", &OccupancyGrid::cols)
+        .def_property_readonly("rows", &OccupancyGrid::rows, "cells along world y")
+        .def_property_readonly("cols", &OccupancyGrid::cols, "cells along world x")
         .def_property_readonly("resolution", &OccupancyGrid::resolution, "metres")
         .def_property_readonly("inflation", &OccupancyGrid::inflation, "metres")
         .def_property_readonly("origin", &OccupancyGrid::origin, "(2,), metres")
@@ -599,7 +604,8 @@ void bind_results(py::module_& m) {
                 return out;
             },
             "bool (rows, cols), a copy")
-        .def("occupied_count", &OccupancyGrid::occupied_count)
+        .def("occupied_count", &OccupancyGrid::occupied_count,
+             "occupied cells in the grid")
         .def(
             "cell_centre",
             [](const OccupancyGrid& grid, int row, int col) {

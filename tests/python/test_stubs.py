@@ -61,16 +61,26 @@ def test_class_members_match():
         assert stubbed - public(dir(cls)) == set(), f"{node.name}: in the stubs only"
 
 
+def described(doc):
+    """A docstring that says more than pybind11's signature line."""
+    lines = [line for line in (doc or "").strip().splitlines() if line.strip()]
+    return len(lines) > 1 or (len(lines) == 1 and "(" not in lines[0])
+
+
 def test_every_class_and_method_has_a_docstring():
     for name in public(dir(deltaseek)):
         item = getattr(deltaseek, name)
         if inspect.isclass(item):
             assert item.__doc__, name
+            if issubclass(item, BaseException):
+                continue
             for member, value in vars(item).items():
-                if member.startswith("_") or not callable(value) and not isinstance(value, property):
+                # pybind11 enums' own `value` property is not ours to describe.
+                if member.startswith("_") or member == "value" and hasattr(item, "__members__"):
                     continue
-                if isinstance(value, property) or inspect.isroutine(value) or \
-                        type(value).__name__ in ("instancemethod", "builtin_function_or_method"):
-                    assert getattr(value, "__doc__", None), f"{name}.{member}"
+                if isinstance(value, property):
+                    assert value.__doc__, f"{name}.{member}"
+                elif callable(value):
+                    assert described(value.__doc__), f"{name}.{member}"
         elif callable(item):
-            assert item.__doc__, name
+            assert described(item.__doc__), name
