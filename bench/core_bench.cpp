@@ -59,13 +59,13 @@ void per_pose(benchmark::State& state, std::size_t poses) {
 }
 
 // Every wrist pose in one call.
-BENCHMARK_F(HallB, BM_ScoreWristBatch)(benchmark::State& state) {
+BENCHMARK_DEFINE_F(HallB, BM_ScoreWristBatch)(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(engine_->score_changes(all()));
     per_pose(state, count());
 }
 
 // The same poses, one call each: us_per_pose is the time of a single-pose call.
-BENCHMARK_F(HallB, BM_ScoreSinglePose)(benchmark::State& state) {
+BENCHMARK_DEFINE_F(HallB, BM_ScoreSinglePose)(benchmark::State& state) {
     for (auto _ : state) {
         for (std::size_t i = 0; i < count(); ++i) {
             benchmark::DoNotOptimize(engine_->score_changes(one(i)));
@@ -75,7 +75,7 @@ BENCHMARK_F(HallB, BM_ScoreSinglePose)(benchmark::State& state) {
 }
 
 // The batch again, read per pose: what a pose costs inside a batch (batch time / N).
-BENCHMARK_F(HallB, BM_ScoreSinglePoseInBatch)(benchmark::State& state) {
+BENCHMARK_DEFINE_F(HallB, BM_ScoreSinglePoseInBatch)(benchmark::State& state) {
     for (auto _ : state) benchmark::DoNotOptimize(engine_->score_changes(all()));
     per_pose(state, count());
 }
