@@ -168,9 +168,13 @@ install(FILES ${PROJECT_BINARY_DIR}/deltaseekConfig.cmake
 # The Python module `deltaseek` (python/, docs/python.md): when pybind11 and a python3 with
 # its development files are found. Not in the sanitizer builds: python3 cannot load a
 # module that needs the sanitizer runtimes.
-if(DELTASEEK_PYTHON AND (DELTASEEK_SANITIZE OR DELTASEEK_FUZZ))
-  message(STATUS "deltaseek: Python module off (sanitizer build)")
-elseif(DELTASEEK_PYTHON)
+# deltaseek_python_off says why not, for the message and tests/CMakeLists.txt's skip.
+set(deltaseek_python_off "")
+if(NOT DELTASEEK_PYTHON)
+  set(deltaseek_python_off "DELTASEEK_PYTHON=OFF")
+elseif(DELTASEEK_SANITIZE OR DELTASEEK_FUZZ)
+  set(deltaseek_python_off "sanitizer build")
+else()
   # The first python3 that has numpy (the module's run-time need): a pyenv or venv
   # python3 first on PATH may lack it while Debian's /usr/bin/python3 has it.
   if(NOT Python_EXECUTABLE)
@@ -191,9 +195,15 @@ elseif(DELTASEEK_PYTHON)
   endif()
   if(pybind11_FOUND)
     add_subdirectory(python)
+  elseif(Python_FOUND)
+    set(deltaseek_python_off "pybind11 not found; apt-get install python3-pybind11")
   else()
-    message(STATUS "deltaseek: Python module off (pybind11 not found)")
+    set(deltaseek_python_off
+      "pybind11 not found: no python3 with its development files; apt-get install python3-dev")
   endif()
+endif()
+if(deltaseek_python_off)
+  message(STATUS "deltaseek: Python module off (${deltaseek_python_off})")
 endif()
 
 if(DELTASEEK_BUILD_TESTS)

@@ -85,7 +85,7 @@ endif()
 if(NOT DELTASEEK_SANITIZE AND NOT DELTASEEK_FUZZ)
   set(deltaseek_python_skip "")
   if(NOT TARGET deltaseek_python)
-    set(deltaseek_python_skip "pybind11 not found (apt-get install python3-pybind11 python3-dev) or DELTASEEK_PYTHON=OFF")
+    set(deltaseek_python_skip "${deltaseek_python_off}")
   else()
     execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest, numpy"
       RESULT_VARIABLE deltaseek_pytest_missing OUTPUT_QUIET ERROR_QUIET)
