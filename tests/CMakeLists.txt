@@ -97,7 +97,7 @@ if(NOT DELTASEEK_SANITIZE AND NOT DELTASEEK_FUZZ)
     add_test(NAME Python.pytest
       COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
     set_tests_properties(Python.pytest PROPERTIES TIMEOUT 600 ENVIRONMENT
-      "PYTHONPATH=${DELTASEEK_PYTHON_DIR};DELTASEEK_CLI=$<TARGET_FILE:deltaseek_cli>;DELTASEEK_BUILD_DIR=${PROJECT_BINARY_DIR};DELTASEEK_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+      "PYTHONPATH=${DELTASEEK_PYTHON_DIR};PYTHONDONTWRITEBYTECODE=1;DELTASEEK_CLI=$<TARGET_FILE:deltaseek_cli>;DELTASEEK_BUILD_DIR=${PROJECT_BINARY_DIR}")
   else()
     message(STATUS "deltaseek: Python.pytest skipped: ${deltaseek_python_skip}")
     add_test(NAME Python.pytest COMMAND sh -c "echo 'skipped: ${deltaseek_python_skip}'; exit 77")
