@@ -78,6 +78,13 @@ if(NOT DELTASEEK_SANITIZE AND NOT DELTASEEK_FUZZ)
   set_tests_properties(Consumer.InstalledPackage PROPERTIES TIMEOUT 300)
 endif()
 
+# The facade header stays free of report and writer code (tests/core/check_core_includes.cmake).
+add_test(NAME Core.HeaderIncludesNoReportCode
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
+          "-DINCLUDES=${PROJECT_SOURCE_DIR}/engine/include;${PROJECT_SOURCE_DIR}/kernels/include;${PROJECT_BINARY_DIR}/generated/include;${EIGEN3_INCLUDE_DIR}"
+          -DHEADER=${PROJECT_SOURCE_DIR}/engine/include/deltaseek/core.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/core/check_core_includes.cmake)
+
 # The Python module's tests (tests/python, pytest) against the module in the build tree,
 # with the CLI for the cross-checks and the build folder for the install check. Skipped,
 # with the reason, when the module or pytest is missing. Not in the sanitizer builds
