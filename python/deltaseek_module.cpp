@@ -521,13 +521,16 @@ void bind_results(py::module_& m) {
             "metres",
             [](py::object self) {
                 const auto& field = self.cast<const DistanceField&>();
-                return view(field.metres.data(), {field.rows, field.cols},
+                return view(field.metres ? field.metres->data() : nullptr,
+                            {field.rows, field.cols},
                             {static_cast<py::ssize_t>(sizeof(double)) * field.cols,
                              sizeof(double)},
                             self);
             },
-            "float64 (rows, cols), read-only view; +inf where no path exists. Cell "
-            "(row, col) has its centre at origin + (col, row) * resolution");
+            "float64 (rows, cols), read-only view (of the engine's field cache): metres "
+            "from the cell driving starts in (add snap for the query point), +inf at "
+            "occupied and unreachable cells. Cell (row, col) has its centre at origin + "
+            "(col, row) * resolution");
 
     py::class_<DrivenPath>(m, "DrivenPath",
                            "The shortest drivable path between two points "
