@@ -9,6 +9,8 @@
 
 #include <deltaseek/core.h>
 
+#include "cpu/sample_culling.h"  // kernels/cpu: what count_visible redoes per call
+
 namespace {
 
 using namespace deltaseek;
@@ -80,9 +82,26 @@ BENCHMARK_DEFINE_F(HallB, BM_ScoreSinglePoseInBatch)(benchmark::State& state) {
     per_pose(state, count());
 }
 
+// The fixed cost of a call that does not depend on its poses: the kernel lays out the
+// change targets again at every count_visible call (bounding spheres, samples sorted by
+// face, a structure-of-arrays copy), and score_evidence copies the targets first. What
+// a cache of prepared targets in the engine would save per single-pose call.
+BENCHMARK_DEFINE_F(HallB, BM_PrepareChangeTargets)(benchmark::State& state) {
+    const ChangeScorer scorer(engine_->bundle());
+    for (auto _ : state) {
+        std::vector<kernels::TargetSamples> targets;
+        for (const ChangeEvidence& e : scorer.evidence()) {
+            targets.insert(targets.end(), e.targets.begin(), e.targets.end());
+        }
+        benchmark::DoNotOptimize(kernels::cpu::prepare_targets(targets));
+    }
+    per_pose(state, 1);
+}
+
 BENCHMARK_REGISTER_F(HallB, BM_ScoreWristBatch)->Unit(benchmark::kMillisecond);
 BENCHMARK_REGISTER_F(HallB, BM_ScoreSinglePose)->Unit(benchmark::kMillisecond);
 BENCHMARK_REGISTER_F(HallB, BM_ScoreSinglePoseInBatch)->Unit(benchmark::kMillisecond);
+BENCHMARK_REGISTER_F(HallB, BM_PrepareChangeTargets)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
