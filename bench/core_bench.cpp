@@ -82,10 +82,10 @@ BENCHMARK_DEFINE_F(HallB, BM_ScoreSinglePoseInBatch)(benchmark::State& state) {
     per_pose(state, count());
 }
 
-// The fixed cost of a call that does not depend on its poses: the kernel lays out the
-// change targets again at every count_visible call (bounding spheres, samples sorted by
-// face, a structure-of-arrays copy), and score_evidence copies the targets first. What
-// a cache of prepared targets in the engine would save per single-pose call.
+// What laying out the change targets costs (bounding spheres, samples sorted by face, a
+// structure-of-arrays copy): a count_visible call over raw targets pays it every time;
+// ChangeScorer prepares its evidence once, so BM_ScoreSinglePose does not (it paid about
+// 12 us a call before, docs/library.md).
 BENCHMARK_DEFINE_F(HallB, BM_PrepareChangeTargets)(benchmark::State& state) {
     const ChangeScorer scorer(engine_->bundle());
     for (auto _ : state) {
