@@ -11,6 +11,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -249,6 +251,21 @@ void bind_enums(py::module_& m) {
     py::enum_<Sensor>(m, "Sensor", "A camera of the robot.")
         .value("CHASSIS", Sensor::kChassis, "the fixed chassis camera")
         .value("WRIST", Sensor::kWrist, "the eye-in-hand camera on the arm's flange");
+    py::enum_<TravelModel>(m, "TravelModel",
+                           "How a planner measures travel between base positions.")
+        .value("GRID", TravelModel::kGrid,
+               "drivable distance around the nominal obstacles (occupancy grid)")
+        .value("EUCLIDEAN", TravelModel::kEuclidean, "straight line");
+    py::enum_<PlanStatus>(
+        m, "PlanStatus",
+        "Why a route has the stations it has (an outcome, not an error).")
+        .value("PLANNED", PlanStatus::kPlanned, "at least one station")
+        .value("START_UNREACHABLE", PlanStatus::kStartUnreachable,
+               "no site can be reached from the start")
+        .value("NOTHING_AFFORDABLE", PlanStatus::kNothingAffordable,
+               "sites are reachable, none within the budget")
+        .value("NOTHING_TO_GAIN", PlanStatus::kNothingToGain,
+               "affordable sites exist, none adds anything");
     py::enum_<Configuration>(m, "Configuration",
                              "Which cameras a route may use (docs/model.md section 7).")
         .value("CHASSIS", Configuration::kChassis, "the chassis camera only")
@@ -338,24 +355,32 @@ void bind_options(py::module_& m) {
 
     const PlanOptions plan;
     py::class_<PlanOptions>(m, "PlanOptions", "What Engine.plan_route() plans.")
-        .def(
-            py::init([](std::string planner, Configuration configuration,
-                        std::optional<Eigen::Vector2d> start,
-                        std::optional<double> budget, std::optional<RouteOptions> route) {
-                PlanOptions options;
-                options.planner = std::move(planner);
-                options.configuration = configuration;
-                options.start = start;
-                options.budget = budget;
-                if (route) options.route = *route;
-                return options;
-            }),
-            py::kw_only(), "planner"_a = plan.planner,
-            "configuration"_a = plan.configuration, "start"_a = py::none(),
-            "budget"_a = py::none(), "route"_a = py::none())
+        .def(py::init([](std::string planner, Configuration configuration,
+                         TravelModel distance, std::optional<Eigen::Vector2d> start,
+                         std::optional<double> budget, std::optional<RouteOptions> route,
+                         std::map<std::string, double> parameters) {
+                 PlanOptions options;
+                 options.planner = std::move(planner);
+                 options.configuration = configuration;
+                 options.distance = distance;
+                 options.start = start;
+                 options.budget = budget;
+                 if (route) options.route = *route;
+                 options.parameters = std::move(parameters);
+                 return options;
+             }),
+             py::kw_only(), "planner"_a = plan.planner,
+             "configuration"_a = plan.configuration, "distance"_a = plan.distance,
+             "start"_a = py::none(), "budget"_a = py::none(), "route"_a = py::none(),
+             "parameters"_a = std::map<std::string, double>{})
         .def_readwrite("planner", &PlanOptions::planner, "a name of Engine.planners()")
         .def_readwrite("configuration", &PlanOptions::configuration,
                        "the cameras the route may use")
+        .def_readwrite("distance", &PlanOptions::distance,
+                       "drivable (GRID) or straight-line (EUCLIDEAN) travel")
+        .def_readwrite(
+            "parameters", &PlanOptions::parameters,
+            "any planner's parameters by name (applied last), dict[str, float]")
         .def_readwrite("start", &PlanOptions::start,
                        "start xy, world frame, metres; None: the scene's start")
         .def_readwrite("budget", &PlanOptions::budget,
@@ -575,15 +600,76 @@ void bind_results(py::module_& m) {
         .def_readonly("planner", &PlannedRoute::planner, "the planner's name")
         .def_readonly("configuration", &PlannedRoute::configuration,
                       "the cameras the route uses")
+        .def_readonly("distance", &PlannedRoute::distance, "the travel model used")
+        .def_readonly("status", &PlannedRoute::status,
+                      "PLANNED, or why there is no station")
+        .def_readonly("info", &PlannedRoute::info,
+                      "planner-specific figures, dict[str, float] (a copy)")
         .def_readonly("route", &PlannedRoute::route,
                       "stations (viewpoint indices) and budget used")
-        .def_readonly("legs", &PlannedRoute::legs, "legs[i] ends at station i")
+        .def_readonly("legs", &PlannedRoute::legs,
+                      "legs[i] ends at station i; empty for EUCLIDEAN")
         .def_property_readonly(
             "station_xy",
             [](py::object self) {
                 return xy_view(self.cast<const PlannedRoute&>().station_xy, self);
             },
             "(K, 2) float64, metres: the base position of each station");
+
+    py::class_<TravelCosts>(
+        m, "TravelCosts",
+        "Travel costs between the candidate positions (the sites) and "
+        "from any point to them, metres, +inf where no path exists; "
+        "rows built on first use and kept.")
+        .def_property_readonly("model", &TravelCosts::model, "GRID or EUCLIDEAN")
+        .def_property_readonly(
+            "sites",
+            [](py::object self) {
+                return xy_view(self.cast<const TravelCosts&>().sites(), self);
+            },
+            "(S, 2) float64, metres, read-only view: the distinct base positions of the "
+            "viewpoints in first-appearance order")
+        .def_property_readonly("size", &TravelCosts::size, "S, the number of sites")
+        .def(
+            "from_site",
+            [](const TravelCosts& costs, int from) {
+                if (from < 0 || from >= costs.size()) {
+                    throw ArgumentError(
+                        "from_site",
+                        "must be in [0, " + std::to_string(costs.size()) + ")");
+                }
+                using Row = std::shared_ptr<const std::vector<double>>;
+                Row row;
+                {
+                    py::gil_scoped_release release;
+                    row = costs.from_site(from);
+                }
+                auto* owned = new Row(std::move(row));
+                const py::capsule free(owned,
+                                       [](void* p) { delete static_cast<Row*>(p); });
+                py::array out(py::dtype::of<double>(),
+                              {static_cast<py::ssize_t>((*owned)->size())},
+                              {sizeof(double)}, (*owned)->data(), free);
+                make_read_only(out);
+                return out;
+            },
+            "from_site"_a,
+            "costs from site `from_site` to every site, (S,) float64, read-only view of "
+            "the kept row")
+        .def(
+            "from_point",
+            [](const TravelCosts& costs, const Eigen::Vector2d& from) {
+                std::vector<double> row;
+                {
+                    py::gil_scoped_release release;
+                    row = costs.from_point(from);
+                }
+                return column_of<double>(row.size(),
+                                         [&](std::size_t i) { return row[i]; });
+            },
+            "from_xy"_a, "costs from any point to every site, (S,) float64")
+        .def("precompute", &TravelCosts::precompute, "threads"_a = 1, Release(),
+             "builds every row now, with `threads` threads, instead of on first use");
 
     py::class_<OccupancyGrid>(
         m, "OccupancyGrid",
@@ -787,7 +873,12 @@ void bind_engine(py::module_& m) {
             "V of every nominal element (rows, scene order) from every candidate "
             "viewpoint (columns), float64 (E, V), read-only view: what plan_route() "
             "assumes.")
-        .def_static("planners", &Engine::planners, "the planners plan_route() knows");
+        .def("travel_costs", &Engine::travel_costs, "model"_a,
+             py::return_value_policy::reference_internal, Release(),
+             "The travel costs between the candidate positions as plan_route() uses "
+             "them (kept by the engine).")
+        .def_static("planners", &Engine::planners,
+                    "the planners plan_route() knows, by name");
 }
 
 }  // namespace

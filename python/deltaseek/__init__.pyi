@@ -67,6 +67,32 @@ class Configuration:
     @property
     def value(self) -> int: ...
 
+class TravelModel:
+    GRID: ClassVar[TravelModel]
+    EUCLIDEAN: ClassVar[TravelModel]
+    __members__: ClassVar[dict[str, TravelModel]]
+    def __init__(self, value: int) -> None: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
+class PlanStatus:
+    PLANNED: ClassVar[PlanStatus]
+    START_UNREACHABLE: ClassVar[PlanStatus]
+    NOTHING_AFFORDABLE: ClassVar[PlanStatus]
+    NOTHING_TO_GAIN: ClassVar[PlanStatus]
+    __members__: ClassVar[dict[str, PlanStatus]]
+    def __init__(self, value: int) -> None: ...
+    def __int__(self) -> int: ...
+    def __index__(self) -> int: ...
+    @property
+    def name(self) -> str: ...
+    @property
+    def value(self) -> int: ...
+
 class OccupancyGridOptions:
     resolution: float
     margin: float
@@ -119,6 +145,8 @@ class RouteOptions:
 class PlanOptions:
     planner: str
     configuration: Configuration
+    distance: TravelModel
+    parameters: dict[str, float]
     start: _FloatArray | None
     budget: float | None
     route: RouteOptions
@@ -127,9 +155,11 @@ class PlanOptions:
         *,
         planner: str = "deviation-seeking",
         configuration: Configuration = Configuration.CHASSIS,
+        distance: TravelModel = TravelModel.GRID,
         start: _XY | None = None,
         budget: float | None = None,
         route: RouteOptions | None = None,
+        parameters: dict[str, float] = {},
     ) -> None: ...
 
 class EvidenceCounts:
@@ -281,11 +311,28 @@ class PlannedRoute:
     @property
     def configuration(self) -> Configuration: ...
     @property
+    def distance(self) -> TravelModel: ...
+    @property
+    def status(self) -> PlanStatus: ...
+    @property
+    def info(self) -> dict[str, float]: ...
+    @property
     def route(self) -> RouteResult: ...
     @property
     def legs(self) -> list[DrivenPath]: ...
     @property
     def station_xy(self) -> _FloatArray: ...  # (K, 2)
+
+class TravelCosts:
+    @property
+    def model(self) -> TravelModel: ...
+    @property
+    def sites(self) -> _FloatArray: ...  # (S, 2)
+    @property
+    def size(self) -> int: ...
+    def from_site(self, from_site: int) -> _FloatArray: ...  # (S,)
+    def from_point(self, from_xy: _XY) -> _FloatArray: ...  # (S,)
+    def precompute(self, threads: int = 1) -> None: ...
 
 class OccupancyGrid:
     @property
@@ -356,6 +403,7 @@ class Engine:
         options: PlanOptions = ...,
     ) -> PlannedRoute: ...
     def planner_visibility(self, configuration: Configuration) -> _FloatArray: ...
+    def travel_costs(self, model: TravelModel) -> TravelCosts: ...
     @staticmethod
     def planners() -> list[str]: ...
 

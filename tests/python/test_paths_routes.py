@@ -117,9 +117,15 @@ def test_plan_route_over_given_visibility_is_the_same_route(engine, poses):
 
 def test_plan_route_errors(engine, poses):
     with pytest.raises(deltaseek.ArgumentError,
-                       match=r"^planner: unknown 'foo' \(known: deviation-seeking\)$"):
+                       match=r"^planner: unknown 'foo' \(known: deviation-seeking, coverage, "
+                             r"frontier, goal-directed\)$"):
         engine.plan_route(deltaseek.PlanOptions(planner="foo"))
-    assert deltaseek.Engine.planners() == ["deviation-seeking"]
+    assert deltaseek.Engine.planners() == ["deviation-seeking", "coverage", "frontier",
+                                           "goal-directed"]
+    with pytest.raises(deltaseek.ArgumentError,
+                       match=r"^no_such_parameter: not a parameter of the deviation-seeking "
+                             r"planner$"):
+        engine.plan_route(deltaseek.PlanOptions(parameters={"no_such_parameter": 1.0}))
     with pytest.raises(deltaseek.ArgumentError, match=r"^viewpoint_xy: shape \(3, 3\) is not \(N, 2\)$"):
         engine.plan_route(np.zeros((2, 3)), np.zeros((3, 3)))
 
@@ -141,3 +147,40 @@ def test_envelope_and_candidates(engine, poses):
             assert poses.wrist_base_pose[column] == base
             assert poses.wrist_posture[column] == posture
     np.testing.assert_array_equal(poses.start, poses.positions[poses.start_position])
+
+
+@pytest.mark.parametrize("planner", ["deviation-seeking", "coverage", "frontier", "goal-directed"])
+def test_every_planner_plans_within_budget(engine, poses, planner):
+    planned = engine.plan_route(deltaseek.PlanOptions(planner=planner, budget=12.0))
+    assert planned.planner == planner
+    assert planned.status == deltaseek.PlanStatus.PLANNED
+    assert planned.distance == deltaseek.TravelModel.GRID
+    assert 0 < len(planned.route.stations) == len(planned.legs)
+    assert planned.route.budget_used <= 12.0 + 1e-9
+    assert isinstance(planned.info, dict)
+
+
+def test_euclidean_travel_and_nothing_affordable(engine):
+    planned = engine.plan_route(deltaseek.PlanOptions(distance=deltaseek.TravelModel.EUCLIDEAN))
+    assert planned.distance == deltaseek.TravelModel.EUCLIDEAN
+    assert planned.status == deltaseek.PlanStatus.PLANNED and planned.legs == []
+    # Statuses, not errors: a start off the grid, and a budget too small for any site.
+    off = engine.plan_route(deltaseek.PlanOptions(budget=0.01, start=(1e4, 1e4)))
+    assert off.status == deltaseek.PlanStatus.START_UNREACHABLE and off.route.stations == []
+    poor = engine.plan_route(deltaseek.PlanOptions(budget=0.01, start=(3.5, -5.0)))
+    assert poor.status == deltaseek.PlanStatus.NOTHING_AFFORDABLE and poor.route.stations == []
+
+
+def test_travel_costs_agree_with_distances(engine):
+    costs = engine.travel_costs(deltaseek.TravelModel.GRID)
+    assert costs.model == deltaseek.TravelModel.GRID
+    assert costs.sites.shape == (costs.size, 2)
+    row = costs.from_site(3)
+    assert row.shape == (costs.size,) and not row.flags.writeable
+    np.testing.assert_array_equal(row, engine.distances(costs.sites[3], costs.sites))
+    np.testing.assert_array_equal(costs.from_point(costs.sites[3]), row)
+    straight = engine.travel_costs(deltaseek.TravelModel.EUCLIDEAN).from_site(3)
+    np.testing.assert_allclose(straight, np.hypot(*(costs.sites - costs.sites[3]).T))
+    assert np.all(row >= straight - 2 * engine.grid.resolution)
+    with pytest.raises(deltaseek.ArgumentError, match=r"^from_site: must be in \[0, "):
+        costs.from_site(costs.size)
