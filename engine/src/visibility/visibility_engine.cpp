@@ -54,6 +54,24 @@ kernels::TriangleMesh kernel_mesh(const TriangleMesh& mesh) {
     return out;
 }
 
+// One count_visible call, raw or prepared targets alike, its status turned into an
+// exception and its figures into the engine's.
+template <typename Targets>
+CountMatrix count_visible(const kernels::OcclusionKernel& kernel, const Targets& targets,
+                          std::span<const Eigen::Isometry3d> cameras,
+                          const CameraModel& camera, VisibilityStats* stats) {
+    CountMatrix counts;
+    kernels::KernelStats kernel_stats;
+    if (const auto status =
+            kernel.count_visible(targets, cameras, kernel_camera(camera), &counts,
+                                 stats != nullptr ? &kernel_stats : nullptr);
+        status != kernels::KernelStatus::kOk) {
+        fail("OcclusionKernel::count_visible", status);
+    }
+    if (stats != nullptr) *stats = visibility_stats(kernel_stats);
+    return counts;
+}
+
 }  // namespace
 
 VisibilityEngine::VisibilityEngine(const Scene& scene, VisibilityOptions options)
@@ -112,16 +130,7 @@ CountMatrix VisibilityKernelAccess::visible_samples(
     const VisibilityEngine& engine, std::span<const kernels::TargetSamples> targets,
     std::span<const Eigen::Isometry3d> cameras, const CameraModel& camera,
     VisibilityStats* stats) {
-    CountMatrix counts;
-    kernels::KernelStats kernel_stats;
-    if (const auto status = engine.impl_->kernel->count_visible(
-            targets, cameras, kernel_camera(camera), &counts,
-            stats != nullptr ? &kernel_stats : nullptr);
-        status != kernels::KernelStatus::kOk) {
-        fail("OcclusionKernel::count_visible", status);
-    }
-    if (stats != nullptr) *stats = visibility_stats(kernel_stats);
-    return counts;
+    return count_visible(*engine.impl_->kernel, targets, cameras, camera, stats);
 }
 
 std::shared_ptr<const kernels::PreparedTargetSet> VisibilityKernelAccess::prepare(
@@ -138,16 +147,7 @@ CountMatrix VisibilityKernelAccess::visible_samples(
     const VisibilityEngine& engine, const kernels::PreparedTargetSet& targets,
     std::span<const Eigen::Isometry3d> cameras, const CameraModel& camera,
     VisibilityStats* stats) {
-    CountMatrix counts;
-    kernels::KernelStats kernel_stats;
-    if (const auto status = engine.impl_->kernel->count_visible(
-            targets, cameras, kernel_camera(camera), &counts,
-            stats != nullptr ? &kernel_stats : nullptr);
-        status != kernels::KernelStatus::kOk) {
-        fail("OcclusionKernel::count_visible", status);
-    }
-    if (stats != nullptr) *stats = visibility_stats(kernel_stats);
-    return counts;
+    return count_visible(*engine.impl_->kernel, targets, cameras, camera, stats);
 }
 
 CountMatrix VisibilityEngine::visible_samples(std::span<const SurfaceSamples> targets,
