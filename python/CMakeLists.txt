@@ -13,6 +13,13 @@ pybind11_add_module(deltaseek_python MODULE NO_EXTRAS ${CMAKE_CURRENT_SOURCE_DIR
 set_target_properties(deltaseek_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${DELTASEEK_PYTHON_DIR}/deltaseek$<0:>)
 target_link_libraries(deltaseek_python PRIVATE deltaseek::engine)
+# With -DBUILD_SHARED_LIBS=ON the installed module finds the installed libraries from
+# where it lies (the build tree uses CMake's build RPATH).
+if(NOT IS_ABSOLUTE ${DELTASEEK_PYTHON_INSTALL_DIR})
+  file(RELATIVE_PATH deltaseek_module_to_libs /${DELTASEEK_PYTHON_INSTALL_DIR}/deltaseek
+    /${CMAKE_INSTALL_LIBDIR})
+  set_target_properties(deltaseek_python PROPERTIES INSTALL_RPATH "$ORIGIN/${deltaseek_module_to_libs}")
+endif()
 
 foreach(file __init__.py __init__.pyi py.typed)
   configure_file(deltaseek/${file} ${DELTASEEK_PYTHON_DIR}/deltaseek/${file} COPYONLY)
