@@ -78,7 +78,7 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 8)
   target_compile_definitions(deltaseek_kernels PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
-set(deltaseek_engine_modules io scene robot visibility path route generate replay core)
+set(deltaseek_engine_modules io scene robot visibility path route generate replay compare core)
 set(deltaseek_engine_sources)
 foreach(module ${deltaseek_engine_modules})
   file(GLOB_RECURSE module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/src/${module}/*.cpp)

@@ -66,7 +66,7 @@ const Fixture& fixture() {
     return f;
 }
 
-ReplayOptions options_for(LegDistance distance, int threads) {
+ReplayOptions options_for(TravelModel distance, int threads) {
     ReplayOptions options;
     options.distance = distance;
     options.camera = fixture().robot.camera;
@@ -75,7 +75,7 @@ ReplayOptions options_for(LegDistance distance, int threads) {
     return options;
 }
 
-void run(benchmark::State& state, LegDistance distance) {
+void run(benchmark::State& state, TravelModel distance) {
     const Fixture& f = fixture();
     const ReplayOptions options = options_for(distance, static_cast<int>(state.range(0)));
     ReplayResult result =
@@ -92,9 +92,9 @@ void run(benchmark::State& state, LegDistance distance) {
 }
 
 void BM_Replay10kEuclidean(benchmark::State& state) {
-    run(state, LegDistance::kEuclidean);
+    run(state, TravelModel::kEuclidean);
 }
-void BM_Replay10kGrid(benchmark::State& state) { run(state, LegDistance::kGrid); }
+void BM_Replay10kGrid(benchmark::State& state) { run(state, TravelModel::kGrid); }
 
 // One kernel call per camera pose, one thread: what the batch saves.
 void BM_Baseline10kOnePosePerCall(benchmark::State& state) {

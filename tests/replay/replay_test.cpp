@@ -117,7 +117,7 @@ Trajectory small_trajectory() {
 TEST(Replay, DetectsByHand) {
     const SceneBundle bundle = small_scene();
     ReplayOptions options;
-    options.distance = LegDistance::kEuclidean;
+    options.distance = TravelModel::kEuclidean;
     const ReplayResult r = evaluate_trajectory(bundle, small_trajectory(), options);
     EXPECT_EQ(r.scenario_id, "small");
     EXPECT_EQ(r.trajectory_id, "small");
@@ -157,7 +157,7 @@ TEST(Replay, DetectsByHand) {
 TEST(Replay, SensorsInTheirOrder) {
     const SceneBundle bundle = small_scene();
     ReplayOptions options;
-    options.distance = LegDistance::kEuclidean;
+    options.distance = TravelModel::kEuclidean;
     for (const Sensor first : {Sensor::kChassis, Sensor::kWrist}) {
         const Sensor second = first == Sensor::kWrist ? Sensor::kChassis : Sensor::kWrist;
         Trajectory t;
@@ -220,7 +220,7 @@ TEST(Replay, DemoSweepAcceptance) {
                                                 p + "/benchmarks/demo_deviations.yaml");
     const Trajectory trajectory = load_trajectory(p + "/trajectories/demo_sweep.yaml");
     ReplayOptions options;
-    options.distance = LegDistance::kEuclidean;
+    options.distance = TravelModel::kEuclidean;
     options.camera = load_robot(default_robot_path()).camera;
     options.camera.far = 6.0;
     const ReplayResult r = evaluate_trajectory(bundle, trajectory, options);

@@ -39,7 +39,7 @@ void run(const ReplayCommandOptions& options) {
                      : options.sensors == "wrist" ? Configuration::kWrist
                                                   : Configuration::kBoth;
     replay.distance =
-        options.distance == "euclidean" ? LegDistance::kEuclidean : LegDistance::kGrid;
+        options.distance == "euclidean" ? TravelModel::kEuclidean : TravelModel::kGrid;
     replay.camera = camera_preset(inputs.robot, options.camera);
     if (options.far > 0.0) {
         if (!(options.far > replay.camera.near)) {

@@ -15,23 +15,20 @@
 #include "deltaseek/scene_bundle.h"
 #include "deltaseek/sensor_poses.h"
 #include "deltaseek/trajectory.h"
+#include "deltaseek/travel_costs.h"
 #include "deltaseek/visibility.h"
 
 namespace deltaseek {
-
-// How the legs between consecutive bases are measured (docs/replay.md).
-enum class LegDistance {
-    kGrid,       // drivable distance over the nominal scene (docs/model.md §6)
-    kEuclidean,  // the straight line in xy (the reference's `evaluate_run` CLI)
-};
-const char* to_string(LegDistance distance);
 
 // The reference's budgets (reference-pipeline §10), as shares of the total distance.
 inline constexpr std::array<double, 4> kReplayBudgets{0.25, 0.5, 0.75, 1.0};
 
 struct ReplayOptions {
     Configuration sensors = Configuration::kBoth;  // which cameras are active
-    LegDistance distance = LegDistance::kGrid;
+    // How the legs between consecutive bases are measured (docs/replay.md): drivable
+    // distance over the nominal scene (docs/model.md §6), or the straight line in xy
+    // (the reference's `evaluate_run` CLI).
+    TravelModel distance = TravelModel::kGrid;
     CameraIntrinsics camera;  // both cameras; far is the axial cutoff
     // Obstacle inflation of the grid (the robot's circumscribed_radius).
     double inflation = kDefaultInflation;

@@ -121,7 +121,7 @@ std::string replay_figure(const ReplayResult& result, const Trajectory& trajecto
 
     const std::string caption =
         "Changes first detected (V ≥ 0.05) against the " +
-        std::string(options.distance == LegDistance::kGrid ? "drivable"
+        std::string(options.distance == TravelModel::kGrid ? "drivable"
                                                            : "straight-line") +
         " distance driven along trajectory " + result.trajectory_id + " (" +
         std::to_string(s.viewpoint_count) + " viewpoints, " +

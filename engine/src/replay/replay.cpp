@@ -123,10 +123,6 @@ std::string xy_text(const Eigen::Vector3d& xyz) {
 
 }  // namespace
 
-const char* to_string(LegDistance distance) {
-    return distance == LegDistance::kGrid ? "grid" : "euclidean";
-}
-
 std::vector<DetectionRecord> detect_along(const SceneBundle& bundle,
                                           const ChangeScorer& scorer,
                                           const Trajectory& trajectory,
@@ -312,7 +308,7 @@ ReplayResult evaluate_trajectory(const SceneBundle& bundle, const Trajectory& tr
     ReplayResult result;
     result.scenario_id = bundle.scenario.id;
     result.trajectory_id = trajectory.id;
-    if (options.distance == LegDistance::kGrid) {
+    if (options.distance == TravelModel::kGrid) {
         OccupancyGridOptions grid_options;
         grid_options.inflation = options.inflation;
         const DrivableDistance grid(OccupancyGrid(bundle.nominal, grid_options));

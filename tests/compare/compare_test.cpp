@@ -1,0 +1,160 @@
+// The planner comparison (docs/compare.md): determinism over threads, the tie orders,
+// the golden table of a small seeded run, and bad input (exit 2, one line, nothing
+// written).
+#include <filesystem>
+#include <set>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "deltaseek/comparison.h"
+#include "deltaseek/deltaseek.h"
+#include "deltaseek/synthetic_storey.h"
+#include "test_paths.h"
+
+namespace deltaseek {
+namespace {
+
+// A small, fast comparison: the storey at 3 m spacing, two seeds, a 20 m budget.
+ComparisonOptions small_options() {
+    ComparisonOptions options;
+    options.seeds = {5, 6};
+    options.budget = 20.0;
+    options.candidates.spacing = 3.0;
+    options.sensors = Configuration::kWrist;
+    options.camera.far = 5.0;
+    options.arms = {ArmSetting::kAll, ArmSetting::kForward};
+    options.distances = {TravelModel::kGrid, TravelModel::kEuclidean};
+    return options;
+}
+
+SceneBundle storey_bundle() {
+    SceneBundle bundle;
+    StoreyOptions storey;
+    storey.seed = 1;
+    bundle.nominal = generate_storey(storey);
+    bundle.actual = bundle.nominal;
+    bundle.name = "storey_seed_1";
+    return bundle;
+}
+
+TEST(Compare, TieOrderIsASeededPermutation) {
+    const std::vector<int> a = tie_order(50, 1);
+    const std::vector<int> b = tie_order(50, 1);
+    const std::vector<int> c = tie_order(50, 2);
+    EXPECT_EQ(a, b);
+    EXPECT_NE(a, c);
+    EXPECT_EQ(std::set<int>(a.begin(), a.end()).size(), 50u);
+    EXPECT_EQ(*std::min_element(a.begin(), a.end()), 0);
+    EXPECT_EQ(*std::max_element(a.begin(), a.end()), 49);
+}
+
+TEST(Compare, SameJsonAtOneAndTwoThreads) {
+    const SceneBundle bundle = storey_bundle();
+    const Robot robot = load_robot(default_robot_path());
+    ComparisonOptions options = small_options();
+    options.camera = robot.camera;
+    options.camera.far = 5.0;
+    options.tie_break = TieBreak::kRandom;
+    options.tie_seeds = 3;
+    options.threads = 1;
+    const std::string one = comparison_json(run_comparison(bundle, robot, options));
+    options.threads = 2;
+    const ComparisonResult two_result = run_comparison(bundle, robot, options);
+    EXPECT_EQ(one, comparison_json(two_result));
+    // 2 arms x 2 distances x 4 planners x 2 seeds, one summary per setting.
+    ASSERT_EQ(two_result.runs.size(), 32u);
+    ASSERT_EQ(two_result.summary.size(), 16u);
+    for (const ComparisonSummary& s : two_result.summary) {
+        ASSERT_EQ(s.curve_mean.size(), 121u);
+        EXPECT_DOUBLE_EQ(s.grid.back(), 20.0);
+        EXPECT_DOUBLE_EQ(s.grid[1], 20.0 / 120.0);
+        ASSERT_TRUE(s.tie_spread);
+        EXPECT_LE(s.tie_spread->min, s.tie_spread->median);
+        EXPECT_LE(s.tie_spread->median, s.tie_spread->max);
+        for (std::size_t g = 1; g < s.curve_mean.size(); ++g)
+            EXPECT_GE(s.curve_mean[g], s.curve_mean[g - 1]);
+    }
+    for (const ComparisonRun& run : two_result.runs) {
+        EXPECT_LE(run.spent, 20.0 + 1e-9);
+        EXPECT_LE(run.at_budget[0], run.at_budget[1]);
+        EXPECT_LE(run.at_budget[2], run.at_budget[3]);
+        EXPECT_EQ(run.at_budget[3], run.found);
+        EXPECT_NEAR(run.curve.back(), 100.0 * run.found / run.deviations, 1e-9);
+    }
+}
+
+TEST(Compare, SmallRunMatchesGoldenTable) {
+    const std::string golden =
+        test::read_file(test::source_dir() + "/tests/compare/small_storey_table.md");
+    const auto result = test::run_cli(
+        "compare --storey-seed 1 --seeds 5..6 --budget 20 --spacing 3 --sensors wrist "
+        "--arm both --distance both --threads 2");
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_EQ(result.out, golden);
+}
+
+TEST(Compare, OutFolderHoldsJsonCsvAndMarkdown) {
+    const std::string dir = testing::TempDir() + "compare_out";
+    std::filesystem::remove_all(dir);
+    const auto result = test::run_cli(
+        "compare --storey-seed 1 --seeds 5 --budget 15 "
+        "--spacing 3 --sensors wrist --json --out " +
+        dir);
+    ASSERT_EQ(result.status, 0) << result.err;
+    EXPECT_EQ(test::read_file(dir + "/compare.json"), result.out);
+    const auto doc = nlohmann::ordered_json::parse(result.out);
+    EXPECT_EQ(doc["schema_version"], 1);
+    EXPECT_EQ(doc["seeds"], nlohmann::json::array({5}));
+    EXPECT_EQ(doc["runs"].size(), 4u);
+    EXPECT_EQ(doc["summary"][0]["curve"].size(), 121u);
+    EXPECT_FALSE(doc["summary"][0].contains("tie_spread"));
+    EXPECT_NE(test::read_file(dir + "/compare.csv").find("planner,arm,distance,seed"),
+              std::string::npos);
+    EXPECT_NE(test::read_file(dir + "/compare.md").find("injected deviations"),
+              std::string::npos);
+}
+
+struct BadInput {
+    std::string args;
+    std::string error;
+};
+
+TEST(Compare, BadInputExitsTwoWithOneLineAndWritesNothing) {
+    const std::string dir = testing::TempDir() + "compare_bad";
+    const std::string base = "compare --spacing 3 --seeds 5 --out " + dir + " ";
+    // One 20 m box over the whole grid: every candidate base is blocked.
+    const std::string blocked = test::write_temp_file(
+        "compare_blocked.yaml",
+        "schema_version: 1\nelements:\n  - id: slab\n    pose: "
+        "{xyz: [0, 0, 1]}\n    geometry: {type: box, size: [20, 20, "
+        "2]}\n");
+    const std::string scenario = test::write_temp_file(
+        "compare_blocked_scenario.yaml", "scenario: {id: none}\ndeviations: []\n");
+    const std::vector<BadInput> cases{
+        {base + "--storey-seed 1 --planners coverage,astar",
+         "--planners: unknown 'astar' (known: deviation-seeking, coverage, frontier, "
+         "goal-directed)\n"},
+        {"compare --storey-seed 1 --seeds 9..5 --out " + dir,
+         "--seeds: the seed range '9..5' is empty\n"},
+        {base + "--storey-seed 1 --budget 0",
+         "--budget: must be a positive number of metres\n"},
+        {base + "--storey-seed 1 --budget -3",
+         "--budget: must be a positive number of metres\n"},
+        {base + "--storey-seed 1 --start 500 500",
+         "--start: (500, 500) is outside every free cell of the occupancy grid\n"},
+        {"compare --manifest " + blocked + " --scenario " + scenario + " --out " + dir,
+         blocked + ": no free base position in the scene\n"},
+    };
+    for (const BadInput& c : cases) {
+        std::filesystem::remove_all(dir);
+        const auto result = test::run_cli(c.args);
+        EXPECT_EQ(result.status, 2) << c.args;
+        EXPECT_EQ(result.err, c.error) << c.args;
+        EXPECT_EQ(result.out, "") << c.args;
+        EXPECT_FALSE(std::filesystem::exists(dir)) << c.args;
+    }
+}
+
+}  // namespace
+}  // namespace deltaseek
