@@ -10,5 +10,5 @@ foreach(source ${deltaseek_bench_sources})
 endforeach()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/path_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/ifc_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/replay_bench.cpp
   PROPERTIES COMPILE_DEFINITIONS DELTASEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/world_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sampler_bench.cpp
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/world_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/sampler_bench.cpp ${CMAKE_CURRENT_SOURCE_DIR}/compare_bench.cpp
   PROPERTIES COMPILE_DEFINITIONS DELTASEEK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
