@@ -86,6 +86,8 @@ foreach(module ${deltaseek_engine_modules})
 endforeach()
 # The replay report and its figure are study code (they write reports), kept beside replay.
 list(FILTER deltaseek_engine_sources EXCLUDE REGEX "/replay/(replay_report|figure_[a-z_]+)\\.cpp$")
+# So are the comparison's figures.
+list(FILTER deltaseek_engine_sources EXCLUDE REGEX "/compare/figure_[a-z_]+\\.cpp$")
 deltaseek_library(deltaseek_engine engine ${deltaseek_engine_sources})
 target_include_directories(deltaseek_engine
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/engine/include>
@@ -98,7 +100,8 @@ target_link_libraries(deltaseek_engine
 file(GLOB_RECURSE deltaseek_study_sources CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/engine/src/study/*.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/replay/replay_report.cpp
-  ${PROJECT_SOURCE_DIR}/engine/src/replay/figure_*.cpp)
+  ${PROJECT_SOURCE_DIR}/engine/src/replay/figure_*.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/compare/figure_*.cpp)
 deltaseek_library(deltaseek_study study ${deltaseek_study_sources})
 target_include_directories(deltaseek_study PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(deltaseek_study PUBLIC deltaseek_engine

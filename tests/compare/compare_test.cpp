@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "deltaseek/comparison.h"
+#include "deltaseek/comparison_report.h"
 #include "deltaseek/deltaseek.h"
 #include "deltaseek/synthetic_storey.h"
 #include "test_paths.h"
@@ -62,6 +63,20 @@ TEST(Compare, SameJsonAtOneAndTwoThreads) {
     options.threads = 2;
     const ComparisonResult two_result = run_comparison(bundle, robot, options);
     EXPECT_EQ(one, comparison_json(two_result));
+    // The figures: a panel per distance model, four planners' bands in each; the arm
+    // chart with a bar per planner and arm setting on the grid model.
+    const std::string curves = comparison_curves_svg(two_result);
+    EXPECT_NE(curves.find("drivable distance (grid)"), std::string::npos);
+    EXPECT_NE(curves.find("straight-line distance (euclidean)"), std::string::npos);
+    std::size_t polygons = 0;
+    for (std::size_t at = curves.find("<polygon"); at != std::string::npos;
+         at = curves.find("<polygon", at + 1))
+        ++polygons;
+    EXPECT_EQ(polygons, 8u);
+    const std::string arm = comparison_arm_svg(two_result);
+    EXPECT_NE(arm.find("forward only (arm frozen)"), std::string::npos);
+    EXPECT_NE(arm.find("data-label=\"coverage forward\""), std::string::npos);
+    EXPECT_EQ(comparison_files(two_result).size(), 5u);
     // 2 arms x 2 distances x 4 planners x 2 seeds, one summary per setting.
     ASSERT_EQ(two_result.runs.size(), 32u);
     ASSERT_EQ(two_result.summary.size(), 16u);
@@ -113,6 +128,10 @@ TEST(Compare, OutFolderHoldsJsonCsvAndMarkdown) {
               std::string::npos);
     EXPECT_NE(test::read_file(dir + "/compare.md").find("injected deviations"),
               std::string::npos);
+    // One arm setting: the curves, no arm-vs-forward chart.
+    EXPECT_NE(test::read_file(dir + "/compare_curves.svg").find("<polyline"),
+              std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/compare_arm.svg"));
 }
 
 struct BadInput {

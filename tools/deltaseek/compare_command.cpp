@@ -8,6 +8,7 @@
 
 #include <deltaseek/atomic_file.h>
 #include <deltaseek/comparison.h>
+#include <deltaseek/comparison_report.h>
 #include <deltaseek/deltaseek.h>
 #include <deltaseek/synthetic_storey.h>
 
@@ -156,9 +157,7 @@ void run(const CompareOptions& options) {
     if (!options.out.empty()) {
         std::string dir = options.out;
         while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
-        write_folder_atomically(dir, {{"compare.json", json},
-                                      {"compare.csv", comparison_csv(result)},
-                                      {"compare.md", table}});
+        write_folder_atomically(dir, comparison_files(result));
     }
     std::cout << (options.json ? json : table);
 }
@@ -238,7 +237,8 @@ void setup(CLI::App& app) {
     add_threads_option(*command, options->threads);
     command->add_option(
         "--out", options->out,
-        "Write compare.json, compare.csv and compare.md into this folder, "
+        "Write compare.json, compare.csv, compare.md, compare_curves.svg (one panel "
+        "per distance model) and compare_arm.svg (with --arm both) into this folder, "
         "atomically");
     command->add_flag("--json", options->json, "Print the JSON instead of the table");
     command->callback([options] { run(*options); });
