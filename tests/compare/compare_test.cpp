@@ -134,6 +134,21 @@ TEST(Compare, OutFolderHoldsJsonCsvAndMarkdown) {
     EXPECT_FALSE(std::filesystem::exists(dir + "/compare_arm.svg"));
 }
 
+TEST(Compare, ManifestAndScenarioGiveOneRunPerPlanner) {
+    const std::string dir = test::hall_b_dir();
+    const auto result = test::run_cli(
+        "compare --json --manifest " + dir + "/nominal.yaml --scenario " + dir +
+        "/changes.yaml --seeds 5..9 --budget 15 --planners coverage,deviation-seeking");
+    ASSERT_EQ(result.status, 0) << result.err;
+    const auto doc = nlohmann::ordered_json::parse(result.out);
+    ASSERT_EQ(doc["seeds"].size(), 1u);  // the scenario's own, not 5..9
+    ASSERT_EQ(doc["runs"].size(), 2u);
+    EXPECT_EQ(doc["runs"][0]["planner"], "coverage");
+    EXPECT_EQ(doc["runs"][1]["planner"], "deviation-seeking");
+    EXPECT_EQ(doc["runs"][0]["deviations"], 8);
+    EXPECT_EQ(doc["summary"][0]["final_sd"], 0.0);
+}
+
 struct BadInput {
     std::string args;
     std::string error;

@@ -62,6 +62,10 @@ def main():
         ("study.schema.json", ["study", "--json", "--quiet"]),
         ("study.schema.json", ["study", "--json", "--quiet", "--sensing", "continuous"]),
     ]
+    hall_b = schema_dir.parent.parent / "scenes" / "hall_b"
+    cases.append(("compare.schema.json",
+                  ["compare", "--json", "--manifest", str(hall_b / "nominal.yaml"),
+                   "--scenario", str(hall_b / "changes.yaml"), "--budget", "15"]))
     for name, args in cases:
         check(store, name, run(binary, args), "deltaseek " + " ".join(args))
     with tempfile.TemporaryDirectory() as work:
@@ -101,6 +105,9 @@ def main():
             ("paths.schema.json", ["paths", "--json", "--scene", str(storey), "--spacing", "1.5"]),
             ("sweep.schema.json", ["sweep", "--json", "--scene", str(storey)]),
             ("study.schema.json", ["study", "--json", "--quiet", "--scene", str(storey)]),
+            ("compare.schema.json", ["compare", "--json", "--scene", str(storey), "--seeds",
+                                     "5,6", "--spacing", "3", "--budget", "20", "--arm", "both",
+                                     "--tie-break", "random", "--tie-seeds", "2"]),
         ]:
             check(store, name, run(binary, args), "deltaseek " + " ".join(args[:2]) + " (storey)")
     # A schema must be able to fail: a document with its header removed does not pass.

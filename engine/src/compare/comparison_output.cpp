@@ -79,8 +79,6 @@ std::string comparison_json(const ComparisonResult& result) {
     doc["scene"] = result.scene;
     doc["seeds"] = result.seeds;
     doc["budget"] = result.budget;
-    doc["start"] =
-        json::array({rounded(result.start.x(), 3), rounded(result.start.y(), 3)});
     json runs = json::array();
     for (const ComparisonRun& run : result.runs) {
         json r;
