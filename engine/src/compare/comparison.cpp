@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <random>
 #include <thread>
 
@@ -257,6 +259,8 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
     const std::vector<double> grid = linspace(options.budget, kCurvePoints);
 
     std::vector<ComparisonRun> runs(tasks.size());
+    std::mutex cache_mutex;
+    std::map<std::vector<int>, std::shared_ptr<const std::vector<DetectionRecord>>> cache;
     const auto run_task = [&](const Task& task) {
         const ArmModel& model = models[task.arm];
         const Planner& planner = *planners[task.planner];
@@ -301,9 +305,27 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
             replay.distance = run.distance;
             replay.camera = options.camera;
             replay.visibility = scoring;
-            const Trajectory trajectory =
-                route_trajectory(plan.route, model, options.sensors);
-            records = detect_along(scene.bundle, *scene.scorer, trajectory, replay);
+            // The detections depend only on the viewpoints visited (the arm setting and
+            // the seed fixed): routes that recur (other distance models, tie orders)
+            // are replayed once. A race may replay one twice; the result is the same.
+            std::vector<int> key{task.arm, task.seed};
+            for (const RouteStation& station : plan.route.stations)
+                key.push_back(station.viewpoint);
+            std::shared_ptr<const std::vector<DetectionRecord>> cached;
+            {
+                const std::lock_guard<std::mutex> lock(cache_mutex);
+                const auto found = cache.find(key);
+                if (found != cache.end()) cached = found->second;
+            }
+            if (!cached) {
+                const Trajectory trajectory =
+                    route_trajectory(plan.route, model, options.sensors);
+                cached = std::make_shared<const std::vector<DetectionRecord>>(
+                    detect_along(scene.bundle, *scene.scorer, trajectory, replay));
+                const std::lock_guard<std::mutex> lock(cache_mutex);
+                cache.emplace(std::move(key), cached);
+            }
+            records = *cached;
             for (const RouteStation& station : plan.route.stations)
                 distances.push_back(station.cumulative);
         }
