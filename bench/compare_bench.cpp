@@ -9,7 +9,6 @@
 
 #include "deltaseek/comparison.h"
 #include "deltaseek/deltaseek.h"
-#include "deltaseek/synthetic_storey.h"
 
 namespace deltaseek {
 namespace {
@@ -22,11 +21,7 @@ struct Fixture {
 const Fixture& fixture() {
     static const Fixture f = [] {
         Fixture f;
-        StoreyOptions storey;
-        storey.seed = 1;
-        f.bundle.nominal = generate_storey(storey);
-        f.bundle.actual = f.bundle.nominal;
-        f.bundle.name = "storey_seed_1";
+        f.bundle = storey_scene(1);
         f.robot = load_robot(DELTASEEK_SOURCE_DIR "/scenes/robots/husky_a300_ur5e.yaml");
         return f;
     }();

@@ -10,7 +10,6 @@
 #include "deltaseek/comparison.h"
 #include "deltaseek/comparison_report.h"
 #include "deltaseek/deltaseek.h"
-#include "deltaseek/synthetic_storey.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -29,15 +28,7 @@ ComparisonOptions small_options() {
     return options;
 }
 
-SceneBundle storey_bundle() {
-    SceneBundle bundle;
-    StoreyOptions storey;
-    storey.seed = 1;
-    bundle.nominal = generate_storey(storey);
-    bundle.actual = bundle.nominal;
-    bundle.name = "storey_seed_1";
-    return bundle;
-}
+SceneBundle storey_bundle() { return storey_scene(1); }
 
 TEST(Compare, TieOrderIsASeededPermutation) {
     const std::vector<int> a = tie_order(50, 1);

@@ -10,7 +10,6 @@
 #include <deltaseek/comparison.h>
 #include <deltaseek/comparison_report.h>
 #include <deltaseek/deltaseek.h>
-#include <deltaseek/synthetic_storey.h>
 
 #include "command_registry.h"
 #include "option_checks.h"
@@ -110,11 +109,7 @@ void run(const CompareOptions& options) {
             throw InputError("--storey-seed", "must be a whole number >= 0, got '" +
                                                   options.storey_seed + "'");
         }
-        StoreyOptions storey;
-        storey.seed = seed;
-        bundle.nominal = generate_storey(storey);
-        bundle.actual = bundle.nominal;
-        bundle.name = "storey_seed_" + options.storey_seed;
+        bundle = storey_scene(seed);
     }
     if (compare.sample_scenarios) compare.seeds = parse_seeds(options.seeds);
     const Robot robot =

@@ -112,6 +112,11 @@ struct ComparisonResult {
     std::vector<ComparisonSummary> summary;  // arm, distance, planner order
 };
 
+// The scene source `--storey-seed N`: the synthetic storey of `generate storey --seed N`
+// (default StoreyOptions) as nominal and actual scene, no changes, named
+// "storey_seed_N"; run_comparison samples the scenarios.
+SceneBundle storey_scene(long long seed);
+
 // The tie order of tie seed k (1-based): a Fisher-Yates permutation of 0..n-1 drawn
 // with std::mt19937_64(k) (j = rng() % (i + 1), i from n-1 down), as a rank per index.
 std::vector<int> tie_order(int n, int seed);

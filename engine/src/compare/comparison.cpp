@@ -17,6 +17,7 @@
 #include "deltaseek/pose_set.h"
 #include "deltaseek/replay.h"
 #include "deltaseek/scenario.h"
+#include "deltaseek/synthetic_storey.h"
 
 namespace deltaseek {
 namespace {
@@ -110,6 +111,16 @@ Trajectory route_trajectory(const RouteResult& route, const ArmModel& model,
 }
 
 }  // namespace
+
+SceneBundle storey_scene(long long seed) {
+    StoreyOptions storey;
+    storey.seed = seed;
+    SceneBundle bundle;
+    bundle.nominal = generate_storey(storey);
+    bundle.actual = bundle.nominal;
+    bundle.name = "storey_seed_" + std::to_string(seed);
+    return bundle;
+}
 
 const char* to_string(ArmSetting arm) {
     return arm == ArmSetting::kAll ? "all" : "forward";
