@@ -79,7 +79,7 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 8)
   target_compile_definitions(deltaseek_kernels PUBLIC EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
-set(deltaseek_engine_modules io scene robot visibility path route generate replay core)
+set(deltaseek_engine_modules io scene robot visibility path route generate replay compare core)
 set(deltaseek_engine_sources)
 foreach(module ${deltaseek_engine_modules})
   file(GLOB_RECURSE module_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/engine/src/${module}/*.cpp)
@@ -87,6 +87,8 @@ foreach(module ${deltaseek_engine_modules})
 endforeach()
 # The replay report and its figure are study code (they write reports), kept beside replay.
 list(FILTER deltaseek_engine_sources EXCLUDE REGEX "/replay/(replay_report|figure_[a-z_]+)\\.cpp$")
+# So are the comparison's figures.
+list(FILTER deltaseek_engine_sources EXCLUDE REGEX "/compare/figure_[a-z_]+\\.cpp$")
 deltaseek_library(deltaseek_engine engine ${deltaseek_engine_sources})
 target_include_directories(deltaseek_engine
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/engine/include>
@@ -99,7 +101,8 @@ target_link_libraries(deltaseek_engine
 file(GLOB_RECURSE deltaseek_study_sources CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/engine/src/study/*.cpp
   ${PROJECT_SOURCE_DIR}/engine/src/replay/replay_report.cpp
-  ${PROJECT_SOURCE_DIR}/engine/src/replay/figure_*.cpp)
+  ${PROJECT_SOURCE_DIR}/engine/src/replay/figure_*.cpp
+  ${PROJECT_SOURCE_DIR}/engine/src/compare/figure_*.cpp)
 deltaseek_library(deltaseek_study study ${deltaseek_study_sources})
 target_include_directories(deltaseek_study PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(deltaseek_study PUBLIC deltaseek_engine

@@ -125,10 +125,6 @@ std::string xy_text(const Eigen::Vector3d& xyz) {
 
 }  // namespace
 
-const char* to_string(LegDistance distance) {
-    return distance == LegDistance::kGrid ? "grid" : "euclidean";
-}
-
 const char* to_string(EvidenceSource source) {
     return source == EvidenceSource::kActual ? "actual" : "nominal";
 }
@@ -324,7 +320,7 @@ ReplayResult evaluate_trajectory(const SceneBundle& bundle, const Trajectory& tr
     ReplayResult result;
     result.scenario_id = bundle.scenario.id;
     result.trajectory_id = trajectory.id;
-    if (options.distance == LegDistance::kGrid) {
+    if (options.distance == TravelModel::kGrid) {
         OccupancyGridOptions grid_options;
         grid_options.inflation = options.inflation;
         const DrivableDistance grid(OccupancyGrid(bundle.nominal, grid_options));
