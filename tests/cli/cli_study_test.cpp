@@ -156,6 +156,31 @@ TEST(CliStudy, SensingOption) {
         << continuous.out;
 }
 
+// --planner picks any of the four planners; the paper's stays the default and leaves
+// the output as it was (no "planner" key, no provenance option).
+TEST(CliStudy, PlannerOption) {
+    const auto plain = test::run_cli("study --quiet --json");
+    ASSERT_EQ(plain.status, 0) << plain.err;
+    EXPECT_EQ(test::run_cli("study --quiet --json --planner deviation-seeking").out,
+              plain.out);
+    EXPECT_EQ(nlohmann::json::parse(plain.out).count("planner"), 0u);
+    for (const char* planner : {"coverage", "frontier", "goal-directed"}) {
+        const auto result =
+            test::run_cli(std::string("study --quiet --json --planner ") + planner);
+        ASSERT_EQ(result.status, 0) << result.err;
+        const auto doc = nlohmann::json::parse(result.out);
+        EXPECT_EQ(doc["planner"], planner);
+        EXPECT_EQ(doc["inputs"]["options"]["planner"], planner) << result.out;
+        EXPECT_NE(result.out, plain.out);
+        EXPECT_LE(doc["budget_used_m"]["chassis"].get<double>(), 25.0);
+    }
+    const auto bad = test::run_cli("study --quiet --planner astar");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_EQ(
+        bad.err,
+        "--planner: astar not in {deviation-seeking,coverage,frontier,goal-directed}\n");
+}
+
 TEST(CliStudy, SensingBadInput) {
     const struct {
         const char* args;

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "command_registry.h"
+#include "deltaseek/planner.h"
 #include "option_checks.h"
 #include "progress.h"
 #include "scene_options.h"
@@ -27,6 +28,7 @@ struct StudyCommandOptions {
     std::string backend = "embree";
     std::string camera = "paper";
     std::string sensing = "stations";
+    std::string planner = "deviation-seeking";
     double sample_step = 0.06;
     double turn_step_deg = 5.0;
     bool quiet = false;
@@ -53,6 +55,7 @@ void run(const StudyCommandOptions& options) {
             : options.config == "wrist" ? Configuration::kWrist
                                         : Configuration::kBoth};
     }
+    study_options.planner = options.planner;
     study_options.visibility.backend = backend_named(options.backend);
     study_options.visibility.threads = thread_count(options.threads);
     study_options.camera = camera_preset(inputs.robot, options.camera);
@@ -96,6 +99,10 @@ void run(const StudyCommandOptions& options) {
     const Eigen::Vector2d& start = study_options.candidates.start_hint;
     source.add_option("start", std::vector<double>{start.x(), start.y()});
     source.add_option("camera", options.camera);
+    // Only for another planner than the paper's, so that the default output stays as it
+    // was.
+    if (options.planner != StudyOptions{}.planner)
+        source.add_option("planner", options.planner);
     // Only when continuous, so that a stations-only study's output stays as it was.
     if (study_options.sensing == Sensing::kContinuous) {
         source.add_option("sensing", options.sensing);
@@ -151,6 +158,14 @@ void setup(CLI::App& app) {
                      "candidate position")
         ->expected(2)
         ->check(finite_in_range(-kCoordinateLimit, kCoordinateLimit));
+    command
+        ->add_option("--planner", options->planner,
+                     "Route planner (docs/planners.md): deviation-seeking (the paper's "
+                     "greedy planner), or a baseline: coverage (nearest base next), "
+                     "frontier (most unseen 1 m cells per metre), goal-directed (towards "
+                     "the farthest base)")
+        ->capture_default_str()
+        ->check(CLI::IsMember(planner_names()));
     command
         ->add_option("--sensing", options->sensing,
                      "Where routes sense: at their stations (the paper's model), or "

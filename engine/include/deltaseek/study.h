@@ -96,6 +96,7 @@ struct StudyResult {
     PoseSet poses;  // candidates, viewpoints (base pose x posture), sensor poses
     Eigen::Vector2d start = Eigen::Vector2d::Zero();
     double budget = 0.0;  // route budget, metres
+    std::string planner;  // StudyOptions::planner, as run
     Sensing sensing = Sensing::kStations;
     ContinuousSensingOptions continuous;  // as run, when sensing is kContinuous
     std::vector<ConfigurationResult> configurations;

@@ -261,6 +261,8 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
                                 {"wrist", optional_number(study.median_wrist, 3)}};
     doc["paths"] = paths_entry(study.paths);
     doc["envelope"] = envelope_entry(study.envelope);
+    // Only for another planner than the paper's: the default document stays as it was.
+    if (study.planner != StudyOptions{}.planner) doc["planner"] = study.planner;
     doc["routes"] = std::move(routes);
     doc["budget_used_m"] = std::move(budget_used);
     doc["driven_path"] = std::move(driven_path);

@@ -107,6 +107,7 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
     }
     study.start = candidates.start();
     study.budget = options.route.budget;
+    study.planner = options.planner;
     study.sensing = options.sensing;
     study.continuous = options.continuous;
 
