@@ -51,14 +51,14 @@ endif()
 # A short run of the mutation campaign (docs/hardening.md): 60 mutated cases of each
 # input kind (10 of the ERS file) must all be refused or read cleanly, with no crash,
 # hang, out-of-memory, garbage accepted or badly formed message.
-find_program(DELTASEEK_PYTHON NAMES python3)
-if(DELTASEEK_PYTHON)
+find_program(DELTASEEK_CAMPAIGN_PYTHON NAMES python3)
+if(DELTASEEK_CAMPAIGN_PYTHON)
   set(campaign_memory 4)
   if(DELTASEEK_SANITIZE)
     set(campaign_memory 0)  # ASan's shadow memory needs the whole address space
   endif()
   add_test(NAME HardeningCampaign.Smoke
-    COMMAND ${DELTASEEK_PYTHON} ${PROJECT_SOURCE_DIR}/tools/fuzz/mutation_campaign.py
+    COMMAND ${DELTASEEK_CAMPAIGN_PYTHON} ${PROJECT_SOURCE_DIR}/tools/fuzz/mutation_campaign.py
             --cli $<TARGET_FILE:deltaseek_cli> --seed 9 --cases 60 --ers-cases 10
             --workers 2 --mem-gb ${campaign_memory} --quiet)
   set_tests_properties(HardeningCampaign.Smoke PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
