@@ -111,7 +111,7 @@ TEST(Compare, OutFolderHoldsJsonCsvAndMarkdown) {
     EXPECT_EQ(test::read_file(dir + "/compare.json"), result.out);
     const auto doc = nlohmann::ordered_json::parse(result.out);
     EXPECT_EQ(doc["schema_version"], 1);
-    EXPECT_EQ(doc["seeds"], nlohmann::json::array({5}));
+    EXPECT_EQ(doc["seeds"], nlohmann::ordered_json::array({5}));
     EXPECT_EQ(doc["runs"].size(), 4u);
     EXPECT_EQ(doc["summary"][0]["curve"].size(), 121u);
     EXPECT_FALSE(doc["summary"][0].contains("tie_spread"));
