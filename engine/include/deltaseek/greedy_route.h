@@ -61,9 +61,4 @@ RouteResult plan_greedy_route(const Eigen::MatrixXd& visibility,
                               const DrivableDistance& distance,
                               const RouteOptions& options = {});
 
-class Planner;
-// Sets the deviation-seeking planner's parameters from `options` (not the budget, which
-// is the problem's).
-void set_route_parameters(Planner& planner, const RouteOptions& options);
-
 }  // namespace deltaseek

@@ -85,6 +85,9 @@ class Planner {
 const std::vector<std::string>& planner_names();
 // ArgumentError "planner: unknown 'x' (known: deviation-seeking, coverage, ...)".
 std::unique_ptr<Planner> make_planner(const std::string& name);
+// The same, with deviation-seeking's parameters taken from `route` (prior, gain and step
+// floors, ramp; not the budget, which is the problem's); the other planners ignore it.
+std::unique_ptr<Planner> make_planner(const std::string& name, const RouteOptions& route);
 
 // The distinct base positions of `viewpoint_xy` in first-appearance order, and each
 // viewpoint's index among them: the sites of a PlanningProblem.

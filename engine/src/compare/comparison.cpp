@@ -18,6 +18,7 @@
 #include "deltaseek/replay.h"
 #include "deltaseek/scenario.h"
 #include "deltaseek/synthetic_storey.h"
+#include "io/median.h"
 
 namespace deltaseek {
 namespace {
@@ -56,13 +57,6 @@ double population_sd(const std::vector<double>& v) {
     double sum = 0.0;
     for (const double x : v) sum += (x - m) * (x - m);
     return std::sqrt(sum / static_cast<double>(v.size()));
-}
-
-double median_of(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    if (n == 0) return 0.0;
-    return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 // numpy.linspace(0, budget, n): start + k * step, the last point exactly `budget`.
@@ -421,9 +415,9 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
         if (ties > 0) {
             std::vector<double> means;
             for (int t = 1; t <= ties; ++t) means.push_back(mean_of(tie_finals[t]));
-            summary.tie_spread =
-                TieSpread{*std::min_element(means.begin(), means.end()), median_of(means),
-                          *std::max_element(means.begin(), means.end())};
+            summary.tie_spread = TieSpread{*std::min_element(means.begin(), means.end()),
+                                           median(means).value_or(0.0),
+                                           *std::max_element(means.begin(), means.end())};
         }
         result.summary.push_back(std::move(summary));
     }

@@ -108,9 +108,8 @@ struct Engine::Impl {
                       const std::vector<int>& viewpoint_site,
                       const std::vector<Eigen::Vector2d>& xy, const TravelCosts& costs,
                       const PlanOptions& options) const {
-        const std::unique_ptr<Planner> planner = make_planner(options.planner);
-        if (options.planner == "deviation-seeking")
-            set_route_parameters(*planner, options.route);
+        const std::unique_ptr<Planner> planner =
+            make_planner(options.planner, options.route);
         for (const auto& [name, value] : options.parameters)
             planner->set_parameter(name, value);
         PlanningProblem problem;
@@ -294,11 +293,6 @@ PlannedRoute Engine::plan_route(const Eigen::MatrixXd& visibility,
                                 const PlanOptions& options) const {
     for (std::size_t i = 0; i < viewpoint_xy.size(); ++i)
         check_point(viewpoint_xy[i], "viewpoint_xy", static_cast<std::int64_t>(i));
-    if (visibility.cols() != static_cast<Eigen::Index>(viewpoint_xy.size())) {
-        throw ArgumentError("visibility",
-                            std::to_string(visibility.cols()) + " columns for " +
-                                std::to_string(viewpoint_xy.size()) + " viewpoints");
-    }
     ViewpointSites sites = viewpoint_sites(viewpoint_xy);
     const TravelCosts costs =
         options.distance == TravelModel::kGrid

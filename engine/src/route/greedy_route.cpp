@@ -42,8 +42,7 @@ RouteResult plan_greedy_route(const Eigen::MatrixXd& visibility,
     check_inputs(visibility, viewpoint_xy, options);
     ViewpointSites sites = viewpoint_sites(viewpoint_xy);
     const TravelCosts costs = TravelCosts::grid(std::move(sites.sites), distance);
-    const std::unique_ptr<Planner> planner = make_planner("deviation-seeking");
-    set_route_parameters(*planner, options);
+    const std::unique_ptr<Planner> planner = make_planner("deviation-seeking", options);
     PlanningProblem problem;
     problem.visibility = &visibility;
     problem.viewpoint_site = std::move(sites.viewpoint_site);
@@ -51,14 +50,6 @@ RouteResult plan_greedy_route(const Eigen::MatrixXd& visibility,
     problem.start = start;
     problem.budget = options.budget;
     return planner->solve(problem).route;
-}
-
-void set_route_parameters(Planner& planner, const RouteOptions& options) {
-    planner.set_parameter("prior", options.prior);
-    planner.set_parameter("min_gain", options.min_gain);
-    planner.set_parameter("min_step", options.min_step);
-    planner.set_parameter("v_min", options.v_min);
-    planner.set_parameter("v_span", options.v_span);
 }
 
 }  // namespace deltaseek

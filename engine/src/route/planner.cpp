@@ -79,6 +79,19 @@ std::unique_ptr<Planner> make_planner(const std::string& name) {
     throw ArgumentError("planner", "unknown '" + name + "' (known: " + known + ")");
 }
 
+std::unique_ptr<Planner> make_planner(const std::string& name,
+                                      const RouteOptions& route) {
+    std::unique_ptr<Planner> planner = make_planner(name);
+    if (name == "deviation-seeking") {
+        planner->set_parameter("prior", route.prior);
+        planner->set_parameter("min_gain", route.min_gain);
+        planner->set_parameter("min_step", route.min_step);
+        planner->set_parameter("v_min", route.v_min);
+        planner->set_parameter("v_span", route.v_span);
+    }
+    return planner;
+}
+
 ViewpointSites viewpoint_sites(std::span<const Eigen::Vector2d> viewpoint_xy) {
     ViewpointSites result;
     for (const Eigen::Vector2d& xy : viewpoint_xy) {

@@ -8,6 +8,7 @@
 #include "deltaseek/planner_visibility.h"
 #include "deltaseek/study.h"
 #include "io/enum_names.h"
+#include "io/median.h"
 #include "study/continuous_sensing.h"
 
 namespace deltaseek {
@@ -15,13 +16,6 @@ namespace {
 
 void say(const StudyOptions& options, const std::string& line) {
     if (options.progress) options.progress(line);
-}
-
-std::optional<double> median(std::vector<double> values) {
-    if (values.empty()) return std::nullopt;
-    std::sort(values.begin(), values.end());
-    const std::size_t n = values.size();
-    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
 // Replays the route's stations against the actual scene (docs/model.md §7):
@@ -151,9 +145,7 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
     const std::vector<Eigen::Vector2d> viewpoint_xy = study.poses.viewpoint_xy();
     ViewpointSites sites = viewpoint_sites(viewpoint_xy);
     const TravelCosts costs = TravelCosts::grid(std::move(sites.sites), distance);
-    const std::unique_ptr<Planner> planner = make_planner(options.planner);
-    if (planner->name() == "deviation-seeking")
-        set_route_parameters(*planner, options.route);
+    const std::unique_ptr<Planner> planner = make_planner(options.planner, options.route);
     for (const Configuration configuration : options.configurations) {
         const Eigen::MatrixXd v = model.of(configuration);
         PlanningProblem problem;
