@@ -52,6 +52,37 @@ TEST(CliSweep, BothWithMatrixAndThreadsAgree) {
     EXPECT_EQ(rows, 1440);
 }
 
+// --matrix streams to a temporary file: a folder that cannot take it fails before any
+// tracing, with the one line of any unwritable output, and leaves nothing behind.
+TEST(CliSweep, MatrixIntoAMissingFolderFailsAndWritesNothing) {
+    const std::string out = test::write_temp_file("sweep_matrix_out.json", "");
+    std::filesystem::remove(out);
+    const auto result =
+        test::run_cli("sweep --json --matrix /nonexistent-deltaseek/m.csv --out " + out);
+    EXPECT_EQ(result.status, 2);
+    EXPECT_EQ(
+        result.err,
+        "/nonexistent-deltaseek/m.csv: cannot write: folder '/nonexistent-deltaseek' "
+        "does not exist\n");
+    EXPECT_TRUE(result.out.empty());
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// The streamed matrix is the same file at any thread count, one row per pose.
+TEST(CliSweep, StreamedMatrixIsTheSameAtAnyThreadCount) {
+    const std::string one = test::write_temp_file("sweep_matrix_t1.csv", "");
+    const std::string two = test::write_temp_file("sweep_matrix_t2.csv", "");
+    ASSERT_EQ(
+        test::run_cli("sweep --quiet --threads 1 --spacing 0.5 --matrix " + one).status,
+        0);
+    ASSERT_EQ(
+        test::run_cli("sweep --quiet --threads 2 --spacing 0.5 --matrix " + two).status,
+        0);
+    const std::string a = test::read_file(one);
+    EXPECT_EQ(a, test::read_file(two));
+    EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 1441);
+}
+
 TEST(CliPaths, JsonContract) {
     const auto result = test::run_cli("paths --json");
     ASSERT_EQ(result.status, 0) << result.err;

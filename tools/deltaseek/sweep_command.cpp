@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "command_registry.h"
@@ -25,7 +26,7 @@ int width_of(std::size_t value) { return static_cast<int>(std::to_string(value).
 
 // Column widths come from the data, so the table stays aligned for any id length and
 // any pose count; the minimums are those of the default scene's table.
-std::string sweep_table(const std::vector<Capability>& sweeps, const Scenario& scenario,
+std::string sweep_table(const std::vector<SweepPart>& sweeps, const Scenario& scenario,
                         std::int64_t rays, double seconds) {
     int id_width = 26, class_width = 10, type_width = 11, count_width = 5;
     for (const Change& change : scenario.changes) {
@@ -35,26 +36,27 @@ std::string sweep_table(const std::vector<Capability>& sweeps, const Scenario& s
         type_width = std::max(
             type_width, static_cast<int>(std::string(to_string(change.type)).size()));
     }
-    for (const Capability& c : sweeps)
-        count_width = std::max(count_width, width_of(c.poses.size()));
+    for (const SweepPart& c : sweeps)
+        count_width = std::max(count_width, width_of(static_cast<std::size_t>(c.poses)));
     const int sensor_width = 9;
     const int column_width = sensor_width + 1 + count_width;
 
     std::string text;
     appendf(text, "%-*s %-*s %-*s", id_width, "change", class_width, "class", type_width,
             "type");
-    for (const Capability& c : sweeps) {
+    for (const SweepPart& c : sweeps) {
         appendf(text, " %*s/%-*zu %6s", sensor_width, to_string(c.sensor), count_width,
-                c.poses.size(), "best V");
+                static_cast<std::size_t>(c.poses), "best V");
     }
     appendf(text, "\n");
     for (std::size_t i = 0; i < scenario.changes.size(); ++i) {
         const Change& change = scenario.changes[i];
         appendf(text, "%-*s %-*s %-*s", id_width, change.id.c_str(), class_width,
                 change.observability_class.c_str(), type_width, to_string(change.type));
-        for (const Capability& c : sweeps) {
-            appendf(text, " %*d %6.4f", column_width, c.admissible_counts[i],
-                    clean_zero(c.best[i], 4));
+        for (const SweepPart& c : sweeps) {
+            appendf(text, " %*lld %6.4f", column_width,
+                    static_cast<long long>(c.admissible[i]),
+                    clean_zero(c.best[i].value(), 4));
         }
         appendf(text, "\n");
     }
@@ -75,30 +77,41 @@ void run(const SweepOptions& options) {
     visibility.backend = backend_named(options.backend);
     visibility.threads = thread_count(options.threads);
 
+    // The matrix streams to a temporary file beside --matrix, renamed once the sweep
+    // is done: memory stays O(tile), and an error leaves nothing.
+    std::unique_ptr<AtomicFileWriter> matrix;
+    if (!options.matrix.empty()) {
+        matrix = std::make_unique<AtomicFileWriter>(options.matrix);
+        matrix->append(visibility_matrix_header(inputs.scene.scenario));
+    }
+
     const auto start = std::chrono::steady_clock::now();
-    const VisibilityEngine actual(inputs.scene.actual, visibility);
-    std::vector<Capability> sweeps;
+    const ChangeScorer scorer(inputs.scene, visibility);
+    std::vector<SweepPart> sweeps;
     for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
         if (options.sensor != "both" && options.sensor != to_string(sensor)) continue;
         progress.start(std::string("sweep ") + to_string(sensor) + " poses");
-        SweepProgress report;
+        TiledSweepOptions tiled;
         if (progress.enabled()) {
-            report = [&progress](std::int64_t done, std::int64_t total) {
+            tiled.progress = [&progress](std::int64_t done, std::int64_t total) {
                 progress.update(done, total);
             };
         }
-        sweeps.push_back(sweep_capability(inputs.scene, inputs.robot, candidates, sensor,
-                                          actual, camera, report));
+        if (matrix) {
+            tiled.rows = [&](std::span<const SensorPose> poses,
+                             const EvidenceCounts& counts) {
+                matrix->append(
+                    visibility_matrix_rows(poses, counts, candidates, inputs.robot));
+            };
+        }
+        sweeps.push_back(
+            sweep_tiled(scorer, inputs.robot, candidates, sensor, camera, tiled));
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.clear();
 
-    if (!options.matrix.empty()) {
-        write_file_atomically(options.matrix,
-                              visibility_matrix_csv(sweeps, candidates, inputs.robot,
-                                                    inputs.scene.scenario));
-    }
+    if (matrix) matrix->commit();
     if (options.scene.json) {
         Provenance source = provenance("sweep", options.scene, inputs, &candidate);
         source.add_option("sensor", options.sensor);
@@ -107,7 +120,7 @@ void run(const SweepOptions& options) {
         return;
     }
     std::int64_t rays = 0;
-    for (const Capability& c : sweeps) rays += c.stats.rays;
+    for (const SweepPart& c : sweeps) rays += c.stats.rays;
     emit(options.scene, sweep_table(sweeps, inputs.scene.scenario, rays, seconds));
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <fstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,6 +12,29 @@ namespace deltaseek {
 // Throws InputError naming the path when the folder is missing or not writable, or
 // when `path` is a folder.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+// A file written piece by piece with the guarantee of write_file_atomically: the pieces
+// go to a temporary file beside `path`, renamed to `path` by commit(); destroyed
+// without commit() (an error, an exception), the temporary is removed and `path` is
+// untouched. The constructor checks the folder as write_file_atomically does and
+// throws the same InputError; append() and commit() throw InputError naming `path`
+// when the system refuses a write (a full disk).
+class AtomicFileWriter {
+  public:
+    explicit AtomicFileWriter(std::string path);
+    ~AtomicFileWriter();
+    AtomicFileWriter(const AtomicFileWriter&) = delete;
+    AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+    void append(const std::string& piece);
+    void commit();
+
+  private:
+    std::string path_;
+    std::string temporary_;
+    std::ofstream out_;
+    bool committed_ = false;
+};
 
 // Named file contents, written together into one folder. Names are relative paths
 // ("study.json", "meshes/wall.ply") without "..".

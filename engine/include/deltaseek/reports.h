@@ -1,5 +1,6 @@
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "deltaseek/robot.h"
 #include "deltaseek/sensor_poses.h"
 #include "deltaseek/study.h"
+#include "deltaseek/tiled_sweep.h"
 
 namespace deltaseek {
 
@@ -34,6 +36,11 @@ std::string sweep_json(const Provenance& provenance,
                        const std::vector<Capability>& sweeps, const Scenario& scenario,
                        double seconds);
 
+// The same document from tiled sweeps (sweep_tiled(), one part per embodiment over all
+// its base poses): byte for byte what the Capability overload prints for those sweeps.
+std::string sweep_json(const Provenance& provenance, const std::vector<SweepPart>& sweeps,
+                       const Scenario& scenario, double seconds);
+
 // The study document (README "deltaseek study"): per configuration and change the
 // route outcome, the exhaustive capability, medians, path statistics, envelope and
 // the routes. No timings, so the bytes depend on the inputs alone.
@@ -56,5 +63,12 @@ FileSet study_files(const Provenance& provenance, const StudyResult& study,
 std::string visibility_matrix_csv(const std::vector<Capability>& sweeps,
                                   const CandidateSet& candidates, const Robot& robot,
                                   const Scenario& scenario);
+
+// The same CSV in pieces, for streaming it tile by tile: the header line, then the
+// rows of each tile's poses (columns of `counts`) in sweep order.
+std::string visibility_matrix_header(const Scenario& scenario);
+std::string visibility_matrix_rows(std::span<const SensorPose> poses,
+                                   const EvidenceCounts& counts,
+                                   const CandidateSet& candidates, const Robot& robot);
 
 }  // namespace deltaseek

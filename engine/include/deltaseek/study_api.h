@@ -29,4 +29,5 @@
 #include "deltaseek/study.h"
 #include "deltaseek/study_report.h"
 #include "deltaseek/synthetic_storey.h"
+#include "deltaseek/tiled_sweep.h"
 #include "deltaseek/trajectory.h"

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <system_error>
 
 #include "deltaseek/error.h"
@@ -113,6 +114,60 @@ void write_file_atomically(const std::string& path, const std::string& content) 
         fs::remove(temporary, ec);
         throw InputError(path, "cannot write: " + ec.message());
     }
+}
+
+AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
+    const fs::path target(path_);
+    const fs::path folder =
+        target.has_parent_path() ? target.parent_path() : fs::path(".");
+    require_folder(folder, path_);
+    require_not_folder(target);
+    temporary_ = temporary_beside(folder / target.filename()).string();
+    errno = 0;
+    out_.open(temporary_, std::ios::binary | std::ios::trunc);
+    if (!out_) {
+        const int error = errno;
+        throw InputError(path_,
+                         "cannot write: " + std::string(error ? std::strerror(error)
+                                                              : "cannot create a file in "
+                                                                "its folder"));
+    }
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+    if (committed_) return;
+    out_.close();
+    std::error_code ec;
+    fs::remove(temporary_, ec);
+}
+
+void AtomicFileWriter::append(const std::string& piece) {
+    if (committed_) throw std::logic_error("AtomicFileWriter::append after commit");
+    errno = 0;
+    out_.write(piece.data(), static_cast<std::streamsize>(piece.size()));
+    if (!out_) {
+        const int error = errno;
+        throw InputError(
+            path_,
+            "cannot write: " + std::string(error ? std::strerror(error) : "short write"));
+    }
+}
+
+void AtomicFileWriter::commit() {
+    if (committed_) throw std::logic_error("AtomicFileWriter::commit twice");
+    errno = 0;
+    out_.flush();
+    out_.close();
+    if (!out_) {
+        const int error = errno;
+        throw InputError(
+            path_,
+            "cannot write: " + std::string(error ? std::strerror(error) : "short write"));
+    }
+    std::error_code ec;
+    fs::rename(temporary_, path_, ec);
+    if (ec) throw InputError(path_, "cannot write: " + ec.message());
+    committed_ = true;
 }
 
 void write_folder_atomically(const std::string& dir, const FileSet& files) {

@@ -41,13 +41,34 @@ json camera_envelope_entry(const CameraEnvelope& e) {
             {"numeric_reach", rounded(e.numeric_reach, 4)}};
 }
 
-json sweep_entry(const std::vector<Capability>& sweeps, const Scenario& scenario) {
+// What the sweep document says of one embodiment, from a Capability or a SweepPart.
+struct SweepSummary {
+    Sensor sensor = Sensor::kChassis;
+    std::size_t poses = 0;
+    std::int64_t rays = 0;
+    std::vector<std::int64_t> counts;  // per change
+    std::vector<double> best;          // per change
+};
+
+SweepSummary summary_of(const Capability& c) {
+    return {
+        c.sensor, c.poses.size(), c.stats.rays,
+        std::vector<std::int64_t>(c.admissible_counts.begin(), c.admissible_counts.end()),
+        c.best};
+}
+
+SweepSummary summary_of(const SweepPart& part) {
+    return {part.sensor, static_cast<std::size_t>(part.poses), part.stats.rays,
+            part.admissible, part.best_values()};
+}
+
+json sweep_entry(const std::vector<SweepSummary>& sweeps, const Scenario& scenario) {
     json entry;
     std::size_t poses = 0;
     std::int64_t rays = 0;
-    for (const Capability& c : sweeps) {
-        poses += c.poses.size();
-        rays += c.stats.rays;
+    for (const SweepSummary& c : sweeps) {
+        poses += c.poses;
+        rays += c.rays;
     }
     entry["sensor"] = sweeps.size() == 1 ? to_string(sweeps[0].sensor) : "both";
     entry["distinct_poses"] = poses;
@@ -55,10 +76,10 @@ json sweep_entry(const std::vector<Capability>& sweeps, const Scenario& scenario
     json counts = json::object();
     json best = json::object();
     for (std::size_t i = 0; i < scenario.changes.size(); ++i) {
-        int count = 0;
+        std::int64_t count = 0;
         double v = 0.0;
-        for (const Capability& c : sweeps) {
-            count += c.admissible_counts[i];
+        for (const SweepSummary& c : sweeps) {
+            count += c.counts[i];
             v = std::max(v, c.best[i]);
         }
         counts[scenario.changes[i].id] = count;
@@ -269,19 +290,38 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
     return document(provenance, doc);
 }
 
-std::string sweep_json(const Provenance& provenance,
-                       const std::vector<Capability>& sweeps, const Scenario& scenario,
-                       double seconds) {
+namespace {
+
+std::string sweep_document(const Provenance& provenance,
+                           const std::vector<SweepSummary>& sweeps,
+                           const Scenario& scenario, double seconds) {
     json doc = sweep_entry(sweeps, scenario);
     if (sweeps.size() > 1) {
         json per_sensor = json::object();
-        for (const Capability& c : sweeps) {
+        for (const SweepSummary& c : sweeps) {
             per_sensor[to_string(c.sensor)] = sweep_entry({c}, scenario);
         }
         doc["per_sensor"] = std::move(per_sensor);
     }
     doc["seconds"] = rounded(seconds, 6);
     return document(provenance, doc);
+}
+
+}  // namespace
+
+std::string sweep_json(const Provenance& provenance,
+                       const std::vector<Capability>& sweeps, const Scenario& scenario,
+                       double seconds) {
+    std::vector<SweepSummary> summaries;
+    for (const Capability& c : sweeps) summaries.push_back(summary_of(c));
+    return sweep_document(provenance, summaries, scenario, seconds);
+}
+
+std::string sweep_json(const Provenance& provenance, const std::vector<SweepPart>& sweeps,
+                       const Scenario& scenario, double seconds) {
+    std::vector<SweepSummary> summaries;
+    for (const SweepPart& part : sweeps) summaries.push_back(summary_of(part));
+    return sweep_document(provenance, summaries, scenario, seconds);
 }
 
 std::string poses_json(const Provenance& provenance, const CandidateSet& candidates,

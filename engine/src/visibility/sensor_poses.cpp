@@ -1,5 +1,8 @@
 #include "deltaseek/sensor_poses.h"
 
+#include <stdexcept>
+#include <string>
+
 #include "deltaseek/kinematics.h"
 
 namespace deltaseek {
@@ -18,39 +21,69 @@ Eigen::Isometry3d world_from_camera(const BasePose& base, const Robot& robot,
            base_from_wrist_camera(robot, robot.postures.at(posture).q);
 }
 
-std::vector<SensorPose> chassis_poses(const CandidateSet& candidates,
-                                      const Robot& robot) {
+std::vector<int> wrist_postures(const Robot& robot) {
+    std::vector<int> kept;
+    for (int k = 0; k < static_cast<int>(robot.postures.size()); ++k) {
+        // The floor is z = 0, so the camera height does not depend on the base pose.
+        const Eigen::Isometry3d camera =
+            base_from_wrist_camera(robot, robot.postures[k].q);
+        if (camera.translation().z() >= robot.arm.min_camera_height) kept.push_back(k);
+    }
+    return kept;
+}
+
+std::int64_t sensor_poses_per_base(const Robot& robot, Sensor sensor) {
+    return sensor == Sensor::kChassis
+               ? 1
+               : static_cast<std::int64_t>(wrist_postures(robot).size());
+}
+
+std::vector<SensorPose> sensor_poses(const CandidateSet& candidates, const Robot& robot,
+                                     Sensor sensor, std::int64_t first,
+                                     std::int64_t end) {
+    const auto bases = static_cast<std::int64_t>(candidates.base_poses.size());
+    if (first < 0 || end < first || end > bases) {
+        throw std::invalid_argument("sensor_poses: base pose range [" +
+                                    std::to_string(first) + ", " + std::to_string(end) +
+                                    ") is not within [0, " + std::to_string(bases) + ")");
+    }
     std::vector<SensorPose> poses;
-    poses.reserve(candidates.base_poses.size());
-    for (int b = 0; b < static_cast<int>(candidates.base_poses.size()); ++b) {
-        poses.push_back(
-            {Sensor::kChassis, b, -1,
-             world_from_camera(candidates.base_poses[b], robot, Sensor::kChassis, -1)});
+    if (sensor == Sensor::kChassis) {
+        poses.reserve(static_cast<std::size_t>(end - first));
+        for (std::int64_t b = first; b < end; ++b) {
+            poses.push_back({Sensor::kChassis, static_cast<int>(b), -1,
+                             world_from_camera(candidates.base_poses[b], robot,
+                                               Sensor::kChassis, -1)});
+        }
+        return poses;
+    }
+    // The arm's postures do not depend on the base pose: solve them once.
+    const std::vector<int> kept = wrist_postures(robot);
+    std::vector<Eigen::Isometry3d> base_from_camera;
+    for (const int k : kept)
+        base_from_camera.push_back(base_from_wrist_camera(robot, robot.postures[k].q));
+    poses.reserve(static_cast<std::size_t>(end - first) * kept.size());
+    for (std::int64_t b = first; b < end; ++b) {
+        const BasePose& base = candidates.base_poses[b];
+        const Eigen::Isometry3d world_from_platform =
+            world_from_base(base.xy.x(), base.xy.y(), base.yaw);
+        for (std::size_t i = 0; i < kept.size(); ++i) {
+            poses.push_back({Sensor::kWrist, static_cast<int>(b), kept[i],
+                             world_from_platform * base_from_camera[i]});
+        }
     }
     return poses;
 }
 
+std::vector<SensorPose> chassis_poses(const CandidateSet& candidates,
+                                      const Robot& robot) {
+    return sensor_poses(candidates, robot, Sensor::kChassis, 0,
+                        static_cast<std::int64_t>(candidates.base_poses.size()));
+}
+
 std::vector<SensorPose> wrist_poses(const CandidateSet& candidates, const Robot& robot) {
-    // The arm's postures do not depend on the base pose: solve them once.
-    std::vector<Eigen::Isometry3d> base_from_camera;
-    for (const Posture& posture : robot.postures) {
-        base_from_camera.push_back(base_from_wrist_camera(robot, posture.q));
-    }
-    std::vector<SensorPose> poses;
-    poses.reserve(candidates.base_poses.size() * robot.postures.size());
-    for (int b = 0; b < static_cast<int>(candidates.base_poses.size()); ++b) {
-        const BasePose& base = candidates.base_poses[b];
-        const Eigen::Isometry3d world_from_platform =
-            world_from_base(base.xy.x(), base.xy.y(), base.yaw);
-        for (int k = 0; k < static_cast<int>(base_from_camera.size()); ++k) {
-            // The floor is z = 0, so the camera height does not depend on the base pose.
-            if (base_from_camera[k].translation().z() < robot.arm.min_camera_height)
-                continue;
-            poses.push_back(
-                {Sensor::kWrist, b, k, world_from_platform * base_from_camera[k]});
-        }
-    }
-    return poses;
+    return sensor_poses(candidates, robot, Sensor::kWrist, 0,
+                        static_cast<std::int64_t>(candidates.base_poses.size()));
 }
 
 }  // namespace deltaseek

@@ -1,0 +1,81 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "deltaseek/candidate_poses.h"
+#include "deltaseek/capability.h"
+#include "deltaseek/change_scoring.h"
+#include "deltaseek/robot.h"
+#include "deltaseek/sensor_poses.h"
+#include "deltaseek/visibility_types.h"
+
+namespace deltaseek {
+
+// The best evidence of one change over some poses, as exact integers: the visible
+// samples and the samples in all of the best target at the best pose. V is their
+// ratio (0 when total is 0, before any pose or for a change with no target).
+struct BestVisibility {
+    int visible = 0;
+    int total = 0;
+
+    double value() const;
+    // visible / total > other's, exactly (integer cross products; a total of 0 is V 0).
+    bool better_than(const BestVisibility& other) const;
+    bool operator==(const BestVisibility&) const = default;
+};
+
+// The exact result of sweeping one embodiment over base poses [first_base, end_base):
+// per change the admissible poses and the best V, the sensor poses and kernel figures
+// of that range. Everything is an integer, so parts of adjacent ranges merge exactly
+// (append) into what one sweep over their union gives, whatever the tile size, the
+// thread count or the process that computed each part.
+struct SweepPart {
+    Sensor sensor = Sensor::kChassis;
+    std::int64_t first_base = 0;  // base poses covered: [first_base, end_base)
+    std::int64_t end_base = 0;
+    std::int64_t poses = 0;                // sensor poses in the range
+    std::vector<std::int64_t> admissible;  // per change, scenario order
+    std::vector<BestVisibility> best;      // per change; the earliest pose keeps a tie
+    VisibilityStats stats;                 // summed over the range
+
+    // Extends this part by `next`, the part of the range just after it: counts and
+    // figures add, each best stays unless next's is strictly better. Throws
+    // std::invalid_argument when the sensors or change counts differ or next does not
+    // start at end_base (a gap or an overlap).
+    void append(const SweepPart& next);
+    // best[c].value(), per change.
+    std::vector<double> best_values() const;
+};
+
+// The rows of one tile: its sensor poses (columns of `counts`), in range order.
+using SweepRows =
+    std::function<void(std::span<const SensorPose> poses, const EvidenceCounts& counts)>;
+
+struct TiledSweepOptions {
+    // Sensor poses per tile (at least one base pose's worth): each tile is generated,
+    // traced by one batch-shaped kernel call (over the scorer's threads) and counted,
+    // then dropped. Results do not depend on it.
+    std::int64_t tile_poses = 4096;
+    SweepRows rows;          // when set, called with every tile in range order
+    SweepProgress progress;  // when set, after each tile (done == 0 first, == total last)
+};
+
+// Sweeps `sensor` over base poses [first_base, end_base) of `candidates`, tile by tile:
+// memory is O(tile x changes + scene), never O(poses). Rows and progress are called on
+// the calling thread. Throws std::invalid_argument for a range outside the base poses
+// or tile_poses < 1, and what ChangeScorer::score throws.
+SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
+                      const CandidateSet& candidates, Sensor sensor,
+                      const CameraIntrinsics& intrinsics, std::int64_t first_base,
+                      std::int64_t end_base, const TiledSweepOptions& options = {});
+
+// The same over every base pose.
+SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
+                      const CandidateSet& candidates, Sensor sensor,
+                      const CameraIntrinsics& intrinsics,
+                      const TiledSweepOptions& options = {});
+
+}  // namespace deltaseek

@@ -1,0 +1,134 @@
+#include "deltaseek/tiled_sweep.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace deltaseek {
+
+double BestVisibility::value() const {
+    return total == 0 ? 0.0 : static_cast<double>(visible) / total;
+}
+
+bool BestVisibility::better_than(const BestVisibility& other) const {
+    // A total of 0 is V = 0 = 0 / 1.
+    const long long lhs = static_cast<long long>(visible) * std::max(other.total, 1);
+    const long long rhs = static_cast<long long>(other.visible) * std::max(total, 1);
+    return lhs > rhs;
+}
+
+void SweepPart::append(const SweepPart& next) {
+    if (next.sensor != sensor) {
+        throw std::invalid_argument(std::string("SweepPart::append: a ") +
+                                    to_string(next.sensor) + " part after a " +
+                                    to_string(sensor) + " part");
+    }
+    if (next.admissible.size() != admissible.size() || next.best.size() != best.size()) {
+        throw std::invalid_argument(
+            "SweepPart::append: parts of different change counts");
+    }
+    if (next.first_base != end_base) {
+        throw std::invalid_argument(
+            "SweepPart::append: the next part starts at base pose " +
+            std::to_string(next.first_base) + ", expected " + std::to_string(end_base));
+    }
+    end_base = next.end_base;
+    poses += next.poses;
+    for (std::size_t c = 0; c < admissible.size(); ++c) {
+        admissible[c] += next.admissible[c];
+        if (next.best[c].better_than(best[c])) best[c] = next.best[c];
+    }
+    stats += next.stats;
+}
+
+std::vector<double> SweepPart::best_values() const {
+    std::vector<double> values;
+    values.reserve(best.size());
+    for (const BestVisibility& b : best) values.push_back(b.value());
+    return values;
+}
+
+namespace {
+
+// The part of one tile, from its exact counts.
+SweepPart tile_part(Sensor sensor, std::int64_t first, std::int64_t end,
+                    const EvidenceCounts& counts, const VisibilityStats& stats) {
+    SweepPart part;
+    part.sensor = sensor;
+    part.first_base = first;
+    part.end_base = end;
+    part.poses = counts.poses();
+    part.stats = stats;
+    part.admissible.assign(static_cast<std::size_t>(counts.changes()), 0);
+    part.best.assign(static_cast<std::size_t>(counts.changes()), {});
+    for (int c = 0; c < counts.changes(); ++c) {
+        std::int64_t admissible = 0;
+        BestVisibility best;
+        for (int p = 0; p < counts.poses(); ++p) {
+            const int visible = counts.visible(c, p);
+            const int total = counts.total(c, p);
+            if (is_admissible_count(visible, total)) ++admissible;
+            const BestVisibility here{visible, total};
+            if (here.better_than(best)) best = here;
+        }
+        part.admissible[c] = admissible;
+        part.best[c] = best;
+    }
+    return part;
+}
+
+}  // namespace
+
+SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
+                      const CandidateSet& candidates, Sensor sensor,
+                      const CameraIntrinsics& intrinsics, std::int64_t first_base,
+                      std::int64_t end_base, const TiledSweepOptions& options) {
+    const auto bases = static_cast<std::int64_t>(candidates.base_poses.size());
+    if (first_base < 0 || end_base < first_base || end_base > bases) {
+        throw std::invalid_argument("sweep_tiled: base pose range [" +
+                                    std::to_string(first_base) + ", " +
+                                    std::to_string(end_base) + ") is not within [0, " +
+                                    std::to_string(bases) + ")");
+    }
+    if (options.tile_poses < 1) {
+        throw std::invalid_argument("sweep_tiled: tile_poses must be at least 1, not " +
+                                    std::to_string(options.tile_poses));
+    }
+    const std::int64_t per_base = sensor_poses_per_base(robot, sensor);
+    const std::int64_t tile_bases = std::max<std::int64_t>(
+        1, options.tile_poses / std::max<std::int64_t>(1, per_base));
+    const std::int64_t total = (end_base - first_base) * per_base;
+
+    SweepPart result;
+    result.sensor = sensor;
+    result.first_base = first_base;
+    result.end_base = first_base;
+    result.admissible.assign(scorer.evidence().size(), 0);
+    result.best.assign(scorer.evidence().size(), {});
+    if (options.progress) options.progress(0, total);
+
+    std::vector<Eigen::Isometry3d> cameras;
+    for (std::int64_t first = first_base; first < end_base; first += tile_bases) {
+        const std::int64_t end = std::min(end_base, first + tile_bases);
+        const std::vector<SensorPose> poses =
+            sensor_poses(candidates, robot, sensor, first, end);
+        cameras.clear();
+        for (const SensorPose& pose : poses) cameras.push_back(pose.world_from_camera);
+        VisibilityStats stats;
+        const EvidenceCounts counts = scorer.score(cameras, intrinsics, &stats);
+        if (options.rows) options.rows(poses, counts);
+        result.append(tile_part(sensor, first, end, counts, stats));
+        if (options.progress) options.progress(result.poses, total);
+    }
+    return result;
+}
+
+SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
+                      const CandidateSet& candidates, Sensor sensor,
+                      const CameraIntrinsics& intrinsics,
+                      const TiledSweepOptions& options) {
+    return sweep_tiled(scorer, robot, candidates, sensor, intrinsics, 0,
+                       static_cast<std::int64_t>(candidates.base_poses.size()), options);
+}
+
+}  // namespace deltaseek
