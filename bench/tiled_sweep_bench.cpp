@@ -57,9 +57,11 @@ std::string run(const std::string& mode, const Settings& settings) {
         poses = static_cast<std::int64_t>(c.poses.size());
         rays = c.stats.rays;
     } else {
-        const ChangeScorer scorer(scene, visibility);
-        const SweepPart part =
-            sweep_tiled(scorer, robot, candidates, Sensor::kChassis, robot.camera);
+        const ChangeScorer scorer(scene, {VisibilityBackend::kEmbree, 1});
+        TiledSweepOptions options;
+        options.threads = settings.threads;
+        const SweepPart part = sweep_tiled(scorer, robot, candidates, Sensor::kChassis,
+                                           robot.camera, options);
         counts = part.admissible;
         best = part.best_values();
         poses = part.poses;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -176,6 +177,7 @@ TEST(TiledSweep, StreamedRowsAreTheMatrix) {
                                          scorer.engine(), h.robot.camera));
         TiledSweepOptions options;
         options.tile_poses = 100;
+        options.threads = 2;
         options.rows = [&](std::span<const SensorPose> poses,
                            const EvidenceCounts& counts) {
             EXPECT_EQ(static_cast<int>(poses.size()), counts.poses());
@@ -188,6 +190,43 @@ TEST(TiledSweep, StreamedRowsAreTheMatrix) {
     for (const std::int64_t size : tile_sizes) EXPECT_LE(size, 100);
     EXPECT_EQ(streamed,
               visibility_matrix_csv(whole, candidates, h.robot, h.scene.scenario));
+}
+
+TEST(TiledSweep, ProgressCountsUpInOrderAndAnErrorStopsTheSweep) {
+    const HallB& h = hall_b();
+    const CandidateSet candidates = h.candidates(0.5);
+    const ChangeScorer scorer(h.scene, {VisibilityBackend::kEmbree, 1});
+    TiledSweepOptions options;
+    options.tile_poses = 64;
+    options.threads = 2;
+    std::vector<std::int64_t> done;
+    options.progress = [&](std::int64_t d, std::int64_t total) {
+        EXPECT_EQ(total, static_cast<std::int64_t>(candidates.base_poses.size()));
+        done.push_back(d);
+    };
+    sweep_tiled(scorer, h.robot, candidates, Sensor::kChassis, h.robot.camera, options);
+    ASSERT_GT(done.size(), 3u);
+    EXPECT_EQ(done.front(), 0);
+    EXPECT_EQ(done.back(), static_cast<std::int64_t>(candidates.base_poses.size()));
+    // Whole tiles of 64, in order; the last one what is left.
+    for (std::size_t i = 1; i + 1 < done.size(); ++i)
+        EXPECT_EQ(done[i], done[i - 1] + 64);
+    EXPECT_LE(done.back() - done[done.size() - 2], 64);
+
+    // A failing row sink: the error reaches the caller, and no row after it is written.
+    int calls = 0;
+    options.progress = {};
+    options.rows = [&](std::span<const SensorPose>, const EvidenceCounts&) {
+        if (++calls == 3) throw std::runtime_error("disk full");
+    };
+    try {
+        sweep_tiled(scorer, h.robot, candidates, Sensor::kChassis, h.robot.camera,
+                    options);
+        FAIL() << "no error";
+    } catch (const std::runtime_error& e) {
+        EXPECT_STREQ(e.what(), "disk full");
+    }
+    EXPECT_EQ(calls, 3);
 }
 
 TEST(TiledSweep, PosesOfRangesAreThePosesOfTheWhole) {

@@ -86,12 +86,14 @@ void run(const SweepOptions& options) {
     }
 
     const auto start = std::chrono::steady_clock::now();
-    const ChangeScorer scorer(inputs.scene, visibility);
+    // The threads sweep whole tiles, each with a one-thread kernel call (tiled_sweep.h).
+    const ChangeScorer scorer(inputs.scene, {visibility.backend, 1});
     std::vector<SweepPart> sweeps;
     for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
         if (options.sensor != "both" && options.sensor != to_string(sensor)) continue;
         progress.start(std::string("sweep ") + to_string(sensor) + " poses");
         TiledSweepOptions tiled;
+        tiled.threads = visibility.threads;
         if (progress.enabled()) {
             tiled.progress = [&progress](std::int64_t done, std::int64_t total) {
                 progress.update(done, total);

@@ -56,16 +56,26 @@ using SweepRows =
 
 struct TiledSweepOptions {
     // Sensor poses per tile (at least one base pose's worth): each tile is generated,
-    // traced by one batch-shaped kernel call (over the scorer's threads) and counted,
-    // then dropped. Results do not depend on it.
+    // traced by one batch-shaped kernel call and counted, then dropped. Results do not
+    // depend on it.
     std::int64_t tile_poses = 4096;
-    SweepRows rows;          // when set, called with every tile in range order
-    SweepProgress progress;  // when set, after each tile (done == 0 first, == total last)
+    // Threads (OpenMP), each sweeping whole tiles. Give the scorer a one-thread kernel
+    // (VisibilityOptions::threads = 1): tiles, not the rays of one tile, are what runs in
+    // parallel, and no team idles between small kernel calls. Results do not depend on
+    // it.
+    int threads = 1;
+    // When set, called with every tile's poses and counts, in range order, one tile at a
+    // time (from any of the threads, never two at once).
+    SweepRows rows;
+    // When set, called before the first tile (done == 0) and after each tile in range
+    // order (done == total last), one call at a time, from any of the threads.
+    SweepProgress progress;
 };
 
 // Sweeps `sensor` over base poses [first_base, end_base) of `candidates`, tile by tile:
-// memory is O(tile x changes + scene), never O(poses). Rows and progress are called on
-// the calling thread. Throws std::invalid_argument for a range outside the base poses
+// memory is O(tile x threads x changes + scene), never O(poses). An exception thrown by
+// the scorer, rows or progress stops the sweep (no later tile is handed out) and is
+// rethrown here. Throws std::invalid_argument for a range outside the base poses
 // or tile_poses < 1, and what ChangeScorer::score throws.
 SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
                       const CandidateSet& candidates, Sensor sensor,

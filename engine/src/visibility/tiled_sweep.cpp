@@ -1,6 +1,7 @@
 #include "deltaseek/tiled_sweep.h"
 
 #include <algorithm>
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -107,19 +108,60 @@ SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
     result.best.assign(scorer.evidence().size(), {});
     if (options.progress) options.progress(0, total);
 
-    std::vector<Eigen::Isometry3d> cameras;
-    for (std::int64_t first = first_base; first < end_base; first += tile_bases) {
-        const std::int64_t end = std::min(end_base, first + tile_bases);
-        const std::vector<SensorPose> poses =
-            sensor_poses(candidates, robot, sensor, first, end);
-        cameras.clear();
-        for (const SensorPose& pose : poses) cameras.push_back(pose.world_from_camera);
-        VisibilityStats stats;
-        const EvidenceCounts counts = scorer.score(cameras, intrinsics, &stats);
-        if (options.rows) options.rows(poses, counts);
-        result.append(tile_part(sensor, first, end, counts, stats));
-        if (options.progress) options.progress(result.poses, total);
+    // Tiles go to the threads in turn; each thread generates, traces and counts whole
+    // tiles, and the ordered block hands rows out and appends parts in tile order, one
+    // tile at a time, so the result and the rows do not depend on the thread count and
+    // at most about one tile per thread is held at once.
+    const std::int64_t tiles = (end_base - first_base + tile_bases - 1) / tile_bases;
+    std::exception_ptr failure;
+    bool failed = false;
+#pragma omp parallel num_threads(std::max(1, options.threads))
+    {
+        std::vector<Eigen::Isometry3d> cameras;
+#pragma omp for ordered schedule(static, 1)
+        for (std::int64_t t = 0; t < tiles; ++t) {
+            bool skip = false;
+#pragma omp atomic read
+            skip = failed;
+            if (skip) continue;
+            const std::int64_t first = first_base + t * tile_bases;
+            const std::int64_t end = std::min(end_base, first + tile_bases);
+            try {
+                const std::vector<SensorPose> poses =
+                    sensor_poses(candidates, robot, sensor, first, end);
+                cameras.clear();
+                for (const SensorPose& pose : poses)
+                    cameras.push_back(pose.world_from_camera);
+                VisibilityStats stats;
+                const EvidenceCounts counts = scorer.score(cameras, intrinsics, &stats);
+                const SweepPart part = tile_part(sensor, first, end, counts, stats);
+#pragma omp ordered
+                {
+                    bool stop = false;
+#pragma omp atomic read
+                    stop = failed;
+                    if (!stop) {
+                        try {
+                            if (options.rows) options.rows(poses, counts);
+                            result.append(part);
+                            if (options.progress) options.progress(result.poses, total);
+                        } catch (...) {
+#pragma omp critical(deltaseek_tiled_sweep_failure)
+                            if (!failure) failure = std::current_exception();
+#pragma omp atomic write
+                            failed = true;
+                        }
+                    }
+                }
+            } catch (...) {
+#pragma omp critical(deltaseek_tiled_sweep_failure)
+                if (!failure) failure = std::current_exception();
+#pragma omp atomic write
+                failed = true;
+            }
+        }
     }
+    if (failure) std::rethrow_exception(failure);
     return result;
 }
 
