@@ -208,10 +208,13 @@ TEST(TiledSweep, ProgressCountsUpInOrderAndAnErrorStopsTheSweep) {
     ASSERT_GT(done.size(), 3u);
     EXPECT_EQ(done.front(), 0);
     EXPECT_EQ(done.back(), static_cast<std::int64_t>(candidates.base_poses.size()));
-    // Whole tiles of 64, in order; the last one what is left.
-    for (std::size_t i = 1; i + 1 < done.size(); ++i)
-        EXPECT_EQ(done[i], done[i - 1] + 64);
-    EXPECT_LE(done.back() - done[done.size() - 2], 64);
+    // One call per tile (the threads finish them in any order), each adding a tile.
+    const std::int64_t bases = static_cast<std::int64_t>(candidates.base_poses.size());
+    EXPECT_EQ(static_cast<std::int64_t>(done.size()) - 1, (bases + 63) / 64);
+    for (std::size_t i = 1; i < done.size(); ++i) {
+        EXPECT_GT(done[i], done[i - 1]);
+        EXPECT_LE(done[i] - done[i - 1], 64);
+    }
 
     // A failing row sink: the error reaches the caller, and no row after it is written.
     int calls = 0;
@@ -266,6 +269,12 @@ TEST(TiledSweep, BestVisibilityComparesExactly) {
     EXPECT_TRUE(
         (BestVisibility{2000000000, 2000000001}.better_than({1999999999, 2000000000})));
     EXPECT_EQ((BestVisibility{}.value()), 0.0);
+    // Of equal V the larger total is preferred, so any order of poses gives one best.
+    EXPECT_TRUE((BestVisibility{2, 54}.preferred_over({1, 27})));
+    EXPECT_FALSE((BestVisibility{1, 27}.preferred_over({2, 54})));
+    EXPECT_TRUE((BestVisibility{0, 54}.preferred_over({})));
+    EXPECT_TRUE((BestVisibility{2, 27}.preferred_over({3, 54})));  // larger V first
+    EXPECT_FALSE((BestVisibility{3, 54}.preferred_over({3, 54})));
     EXPECT_EQ((BestVisibility{18, 54}.value()), 18.0 / 54.0);
 }
 

@@ -24,6 +24,9 @@ struct BestVisibility {
     double value() const;
     // visible / total > other's, exactly (integer cross products; a total of 0 is V 0).
     bool better_than(const BestVisibility& other) const;
+    // The best of two: the larger V, and of equal V the larger total. A total order on
+    // distinct pairs, so the best of any poses does not depend on their order.
+    bool preferred_over(const BestVisibility& other) const;
     bool operator==(const BestVisibility&) const = default;
 };
 
@@ -38,11 +41,11 @@ struct SweepPart {
     std::int64_t end_base = 0;
     std::int64_t poses = 0;                // sensor poses in the range
     std::vector<std::int64_t> admissible;  // per change, scenario order
-    std::vector<BestVisibility> best;      // per change; the earliest pose keeps a tie
+    std::vector<BestVisibility> best;      // per change, preferred_over the others
     VisibilityStats stats;                 // summed over the range
 
     // Extends this part by `next`, the part of the range just after it: counts and
-    // figures add, each best stays unless next's is strictly better. Throws
+    // figures add, each best is the preferred of the two. Throws
     // std::invalid_argument when the sensors or change counts differ or next does not
     // start at end_base (a gap or an overlap).
     void append(const SweepPart& next);
@@ -67,8 +70,8 @@ struct TiledSweepOptions {
     // When set, called with every tile's poses and counts, in range order, one tile at a
     // time (from any of the threads, never two at once).
     SweepRows rows;
-    // When set, called before the first tile (done == 0) and after each tile in range
-    // order (done == total last), one call at a time, from any of the threads.
+    // When set, called before the first tile (done == 0) and after each tile with the
+    // poses done so far (done == total last), one call at a time, from any thread.
     SweepProgress progress;
 };
 

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <omp.h>
+
 namespace deltaseek {
 
 double BestVisibility::value() const {
@@ -17,6 +19,26 @@ bool BestVisibility::better_than(const BestVisibility& other) const {
     const long long rhs = static_cast<long long>(other.visible) * std::max(total, 1);
     return lhs > rhs;
 }
+
+bool BestVisibility::preferred_over(const BestVisibility& other) const {
+    if (better_than(other)) return true;
+    return !other.better_than(*this) && total > other.total;
+}
+
+namespace {
+
+// Adds `next`'s counts and figures to `into` and keeps the preferred best: the same
+// whatever the order of the parts, so threads may add tiles as they finish them.
+void add_counts(SweepPart& into, const SweepPart& next) {
+    into.poses += next.poses;
+    for (std::size_t c = 0; c < into.admissible.size(); ++c) {
+        into.admissible[c] += next.admissible[c];
+        if (next.best[c].preferred_over(into.best[c])) into.best[c] = next.best[c];
+    }
+    into.stats += next.stats;
+}
+
+}  // namespace
 
 void SweepPart::append(const SweepPart& next) {
     if (next.sensor != sensor) {
@@ -34,12 +56,7 @@ void SweepPart::append(const SweepPart& next) {
             std::to_string(next.first_base) + ", expected " + std::to_string(end_base));
     }
     end_base = next.end_base;
-    poses += next.poses;
-    for (std::size_t c = 0; c < admissible.size(); ++c) {
-        admissible[c] += next.admissible[c];
-        if (next.best[c].better_than(best[c])) best[c] = next.best[c];
-    }
-    stats += next.stats;
+    add_counts(*this, next);
 }
 
 std::vector<double> SweepPart::best_values() const {
@@ -70,7 +87,7 @@ SweepPart tile_part(Sensor sensor, std::int64_t first, std::int64_t end,
             const int total = counts.total(c, p);
             if (is_admissible_count(visible, total)) ++admissible;
             const BestVisibility here{visible, total};
-            if (here.better_than(best)) best = here;
+            if (here.preferred_over(best)) best = here;
         }
         part.admissible[c] = admissible;
         part.best[c] = best;
@@ -108,57 +125,96 @@ SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
     result.best.assign(scorer.evidence().size(), {});
     if (options.progress) options.progress(0, total);
 
-    // Tiles go to the threads in turn; each thread generates, traces and counts whole
-    // tiles, and the ordered block hands rows out and appends parts in tile order, one
-    // tile at a time, so the result and the rows do not depend on the thread count and
-    // at most about one tile per thread is held at once.
     const std::int64_t tiles = (end_base - first_base + tile_bases - 1) / tile_bases;
+    const int threads = std::max(1, options.threads);
     std::exception_ptr failure;
     bool failed = false;
-#pragma omp parallel num_threads(std::max(1, options.threads))
-    {
-        std::vector<Eigen::Isometry3d> cameras;
+    const auto fail = [&] {
+#pragma omp critical(deltaseek_tiled_sweep_failure)
+        if (!failure) failure = std::current_exception();
+#pragma omp atomic write
+        failed = true;
+    };
+    const auto stopped = [&] {
+        bool value = false;
+#pragma omp atomic read
+        value = failed;
+        return value;
+    };
+    // One tile: its poses, generated and traced here, and its part.
+    const auto sweep_tile = [&](std::int64_t t, std::vector<Eigen::Isometry3d>& cameras,
+                                std::vector<SensorPose>& poses, EvidenceCounts& counts) {
+        const std::int64_t first = first_base + t * tile_bases;
+        const std::int64_t end = std::min(end_base, first + tile_bases);
+        poses = sensor_poses(candidates, robot, sensor, first, end);
+        cameras.clear();
+        for (const SensorPose& pose : poses) cameras.push_back(pose.world_from_camera);
+        VisibilityStats stats;
+        counts = scorer.score(cameras, intrinsics, &stats);
+        return tile_part(sensor, first, end, counts, stats);
+    };
+
+    if (options.rows) {
+        // Rows stream in tile order: the ordered block hands them out and appends the
+        // parts one tile at a time, so at most about one tile per thread is held.
+#pragma omp parallel num_threads(threads)
+        {
+            std::vector<Eigen::Isometry3d> cameras;
+            std::vector<SensorPose> poses;
+            EvidenceCounts counts;
 #pragma omp for ordered schedule(static, 1)
-        for (std::int64_t t = 0; t < tiles; ++t) {
-            bool skip = false;
-#pragma omp atomic read
-            skip = failed;
-            if (skip) continue;
-            const std::int64_t first = first_base + t * tile_bases;
-            const std::int64_t end = std::min(end_base, first + tile_bases);
-            try {
-                const std::vector<SensorPose> poses =
-                    sensor_poses(candidates, robot, sensor, first, end);
-                cameras.clear();
-                for (const SensorPose& pose : poses)
-                    cameras.push_back(pose.world_from_camera);
-                VisibilityStats stats;
-                const EvidenceCounts counts = scorer.score(cameras, intrinsics, &stats);
-                const SweepPart part = tile_part(sensor, first, end, counts, stats);
+            for (std::int64_t t = 0; t < tiles; ++t) {
+                if (stopped()) continue;
+                try {
+                    const SweepPart part = sweep_tile(t, cameras, poses, counts);
 #pragma omp ordered
-                {
-                    bool stop = false;
-#pragma omp atomic read
-                    stop = failed;
-                    if (!stop) {
+                    if (!stopped()) {
                         try {
-                            if (options.rows) options.rows(poses, counts);
+                            options.rows(poses, counts);
                             result.append(part);
                             if (options.progress) options.progress(result.poses, total);
                         } catch (...) {
-#pragma omp critical(deltaseek_tiled_sweep_failure)
-                            if (!failure) failure = std::current_exception();
-#pragma omp atomic write
-                            failed = true;
+                            fail();
                         }
                     }
+                } catch (...) {
+                    fail();
                 }
-            } catch (...) {
-#pragma omp critical(deltaseek_tiled_sweep_failure)
-                if (!failure) failure = std::current_exception();
-#pragma omp atomic write
-                failed = true;
             }
+        }
+    } else {
+        // No rows: each thread adds the tiles it finishes to a part of its own and no
+        // thread waits for another; the parts' sums and preferred bests do not depend
+        // on which thread did which tile.
+        std::vector<SweepPart> partial(static_cast<std::size_t>(threads), result);
+        std::int64_t done = 0;
+#pragma omp parallel num_threads(threads)
+        {
+            std::vector<Eigen::Isometry3d> cameras;
+            std::vector<SensorPose> poses;
+            EvidenceCounts counts;
+            SweepPart& mine = partial[static_cast<std::size_t>(omp_get_thread_num())];
+#pragma omp for schedule(dynamic, 1)
+            for (std::int64_t t = 0; t < tiles; ++t) {
+                if (stopped()) continue;
+                try {
+                    const SweepPart part = sweep_tile(t, cameras, poses, counts);
+                    add_counts(mine, part);
+                    if (options.progress) {
+#pragma omp critical(deltaseek_tiled_sweep_progress)
+                        {
+                            done += part.poses;
+                            if (!stopped()) options.progress(done, total);
+                        }
+                    }
+                } catch (...) {
+                    fail();
+                }
+            }
+        }
+        if (!failure) {
+            for (const SweepPart& part : partial) add_counts(result, part);
+            result.end_base = end_base;
         }
     }
     if (failure) std::rethrow_exception(failure);
