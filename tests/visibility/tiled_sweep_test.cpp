@@ -230,6 +230,19 @@ TEST(TiledSweep, ProgressCountsUpInOrderAndAnErrorStopsTheSweep) {
         EXPECT_STREQ(e.what(), "disk full");
     }
     EXPECT_EQ(calls, 3);
+
+    // A failing progress display, without rows: the error reaches the caller.
+    options.rows = {};
+    options.progress = [](std::int64_t done, std::int64_t) {
+        if (done > 100) throw std::runtime_error("terminal gone");
+    };
+    try {
+        sweep_tiled(scorer, h.robot, candidates, Sensor::kChassis, h.robot.camera,
+                    options);
+        FAIL() << "no error";
+    } catch (const std::runtime_error& e) {
+        EXPECT_STREQ(e.what(), "terminal gone");
+    }
 }
 
 TEST(TiledSweep, PosesOfRangesAreThePosesOfTheWhole) {

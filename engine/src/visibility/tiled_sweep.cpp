@@ -203,8 +203,13 @@ SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
                     if (options.progress) {
 #pragma omp critical(deltaseek_tiled_sweep_progress)
                         {
+                            // Nothing may leave a critical section by an exception.
                             done += part.poses;
-                            if (!stopped()) options.progress(done, total);
+                            try {
+                                if (!stopped()) options.progress(done, total);
+                            } catch (...) {
+                                fail();
+                            }
                         }
                     }
                 } catch (...) {
