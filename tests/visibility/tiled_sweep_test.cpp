@@ -2,8 +2,10 @@
 // materialised sweep, at any tile size and thread count, and parts that merge exactly.
 #include "deltaseek/tiled_sweep.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -269,6 +271,29 @@ TEST(TiledSweep, PosesOfRangesAreThePosesOfTheWhole) {
                         whole[i].world_from_camera.matrix());
         }
     }
+}
+
+TEST(TiledSweep, SharesCoverTheBasePosesOnceInOrder) {
+    for (const std::int64_t bases : {0LL, 1LL, 7LL, 240LL, 3'264'120LL}) {
+        for (const int count : {1, 2, 3, 4, 7, 64}) {
+            std::int64_t next = 0, smallest = bases, largest = 0;
+            for (int index = 0; index < count; ++index) {
+                const BaseRange range = range_of_share(bases, {index, count});
+                EXPECT_EQ(range.first, next) << bases << " " << index << "/" << count;
+                next = range.end;
+                smallest = std::min(smallest, range.end - range.first);
+                largest = std::max(largest, range.end - range.first);
+            }
+            EXPECT_EQ(next, bases);
+            EXPECT_LE(largest - smallest, 1);
+        }
+    }
+    // The largest count splits without overflow.
+    const std::int64_t huge = std::numeric_limits<std::int64_t>::max();
+    EXPECT_EQ(range_of_share(huge, {2, 3}).end, huge);
+    EXPECT_THROW(range_of_share(10, {3, 3}), std::invalid_argument);
+    EXPECT_THROW(range_of_share(10, {-1, 3}), std::invalid_argument);
+    EXPECT_THROW(range_of_share(10, {0, 0}), std::invalid_argument);
 }
 
 TEST(TiledSweep, BestVisibilityComparesExactly) {

@@ -53,6 +53,23 @@ struct SweepPart {
     std::vector<double> best_values() const;
 };
 
+// One of `count` shares of a sweep (a --shard, an MPI rank), `index` from 0.
+struct Share {
+    int index = 0;
+    int count = 1;
+};
+
+// Base poses [first, end).
+struct BaseRange {
+    std::int64_t first = 0;
+    std::int64_t end = 0;
+};
+
+// The base poses of `share` of `bases`: contiguous, in order, sizes differing by at
+// most one, so shares 0..count-1 cover [0, bases) exactly once. Throws
+// std::invalid_argument unless 0 <= index < count and bases >= 0.
+BaseRange range_of_share(std::int64_t bases, Share share);
+
 // The rows of one tile: its sensor poses (columns of `counts`), in range order.
 using SweepRows =
     std::function<void(std::span<const SensorPose> poses, const EvidenceCounts& counts)>;

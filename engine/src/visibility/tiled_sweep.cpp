@@ -66,6 +66,21 @@ std::vector<double> SweepPart::best_values() const {
     return values;
 }
 
+BaseRange range_of_share(std::int64_t bases, Share share) {
+    if (share.count < 1 || share.index < 0 || share.index >= share.count || bases < 0) {
+        throw std::invalid_argument(
+            "range_of_share: share " + std::to_string(share.index) + " of " +
+            std::to_string(share.count) + " of " + std::to_string(bases) + " base poses");
+    }
+    // The first bases % count shares have one more: no product that could overflow.
+    const std::int64_t size = bases / share.count;
+    const std::int64_t larger = bases % share.count;
+    const auto bound = [&](std::int64_t index) {
+        return size * index + std::min(index, larger);
+    };
+    return {bound(share.index), bound(share.index + 1)};
+}
+
 namespace {
 
 // The part of one tile, from its exact counts.
