@@ -44,10 +44,11 @@ BENCHMARK_F(HallB, GenerateWristPoses)(benchmark::State& state) {
 
 // Full DH chain per pose (no caching of the posture): base * mount * chain(q) * tool.
 BENCHMARK_F(HallB, ForwardKinematicsPerPose)(benchmark::State& state) {
-    const std::size_t n = candidates_.base_poses.size() * robot_.postures.size();
+    const std::size_t n = candidates_.base_pose_count() * robot_.postures.size();
     for (auto _ : state) {
         double z = 0.0;
-        for (const BasePose& base : candidates_.base_poses) {
+        for (std::int64_t b = 0; b < candidates_.base_pose_count(); ++b) {
+            const BasePose base = candidates_.base_pose(b);
             for (int k = 0; k < static_cast<int>(robot_.postures.size()); ++k) {
                 z += world_from_camera(base, robot_, Sensor::kWrist, k).translation().z();
             }

@@ -171,14 +171,15 @@ PoseSetArrays pose_set_arrays(const PoseSet& set) {
     out.chassis = camera_array(set.chassis);
     out.wrist = camera_array(set.wrist);
     out.positions = xy_array(set.candidates.positions);
-    const auto& base = set.candidates.base_poses;
-    out.base_poses =
-        py::array_t<double>({static_cast<py::ssize_t>(base.size()), py::ssize_t{3}});
+    const CandidateSet& candidates = set.candidates;
+    out.base_poses = py::array_t<double>(
+        {static_cast<py::ssize_t>(candidates.base_pose_count()), py::ssize_t{3}});
     auto b = out.base_poses.mutable_unchecked<2>();
-    for (std::size_t i = 0; i < base.size(); ++i) {
-        b(i, 0) = base[i].xy.x();
-        b(i, 1) = base[i].xy.y();
-        b(i, 2) = base[i].yaw;
+    for (std::int64_t i = 0; i < candidates.base_pose_count(); ++i) {
+        const BasePose base = candidates.base_pose(i);
+        b(i, 0) = base.xy.x();
+        b(i, 1) = base.xy.y();
+        b(i, 2) = base.yaw;
     }
     out.viewpoint_xy = xy_array(set.viewpoint_xy());
     out.chassis_base_pose = column_of<int>(

@@ -269,7 +269,7 @@ TEST(Replay, MatchesTheStudyOnItsOwnRoutes) {
         t.id = to_string(route.configuration);
         for (const RouteStation& s : route.route.stations) {
             const Viewpoint& v = study.poses.viewpoints[s.viewpoint];
-            const BasePose& base = study.poses.candidates.base_poses[v.base_pose];
+            const BasePose& base = study.poses.candidates.base_pose(v.base_pose);
             std::vector<TrajectoryCamera> cameras;
             // The study's order: wrist before chassis; a wrist camera below the arm's
             // min_camera_height does not exist.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -84,12 +85,31 @@ TEST(CandidatePoses, RefusesGridsAndPoseSetsBeyondTheLimits) {
     }
 }
 
+// Base poses are generated on demand: a tiled sweep, which raises the limit, gets 6e7
+// of them (Hall B's 60 positions x 10^6 headings) for the 80 positions' memory.
+TEST(CandidatePoses, BasePosesAreGeneratedOnDemandBeyondTheLimit) {
+    CandidateOptions options = hall_b_options();
+    options.yaws = 1000000;
+    options.max_base_poses = std::numeric_limits<std::int64_t>::max();
+    const CandidateSet set = generate_candidates(hall_b().nominal, options);
+    ASSERT_EQ(set.positions.size(), 60u);
+    EXPECT_EQ(set.base_pose_count(), 60'000'000);
+    const BasePose last = set.base_pose(set.base_pose_count() - 1);
+    EXPECT_EQ(last.position, 59);
+    EXPECT_EQ(last.yaw_index, 999999);
+    EXPECT_EQ(last.xy, set.positions[59]);
+    EXPECT_EQ(last.yaw, set.yaws[999999]);
+    const BasePose middle = set.base_pose(41'000'001);
+    EXPECT_EQ(middle.position, 41);
+    EXPECT_EQ(middle.yaw_index, 1);
+}
+
 TEST(CandidatePoses, HallBReferenceCounts) {
     const CandidateSet set = generate_candidates(hall_b().nominal, hall_b_options());
     EXPECT_NEAR(set.grid_origin.x(), 1.796055, 1e-9);
     EXPECT_NEAR(set.grid_origin.y(), -7.318793, 1e-9);
     EXPECT_EQ(set.positions.size(), 60u);
-    EXPECT_EQ(set.base_poses.size(), 240u);
+    EXPECT_EQ(set.base_pose_count(), 240u);
     EXPECT_NEAR(set.start().x(), 6.796, 5e-4);
     EXPECT_NEAR(set.start().y(), 4.681, 5e-4);
     const Robot robot = load_robot(test::robot_path());
@@ -104,10 +124,10 @@ TEST(CandidatePoses, ReferenceOrderXMajorThenYThenYaw) {
         const auto& b = set.positions[i];
         EXPECT_TRUE(a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()));
     }
-    EXPECT_EQ(set.base_poses[0].yaw, 0.0);
-    EXPECT_EQ(set.base_poses[1].yaw, 1.5707963);
-    EXPECT_EQ(set.base_poses[2].yaw, 3.1415927);
-    EXPECT_EQ(set.base_poses[3].yaw, -1.5707963);
+    EXPECT_EQ(set.base_pose(0).yaw, 0.0);
+    EXPECT_EQ(set.base_pose(1).yaw, 1.5707963);
+    EXPECT_EQ(set.base_pose(2).yaw, 3.1415927);
+    EXPECT_EQ(set.base_pose(3).yaw, -1.5707963);
 }
 
 TEST(CandidatePoses, NoPositionInsideAnInflatedFootprint) {
@@ -129,7 +149,7 @@ TEST(CandidatePoses, SpacingYawsAndRoomOptions) {
     options.yaws = 16;
     const CandidateSet dense = generate_candidates(hall_b().nominal, options);
     EXPECT_GT(dense.positions.size(), 3 * 60u);
-    EXPECT_EQ(dense.base_poses.size(), dense.positions.size() * 16);
+    EXPECT_EQ(dense.base_pose_count(), dense.positions.size() * 16);
     options = hall_b_options();
     options.room.reset();
     const CandidateSet whole = generate_candidates(hall_b().nominal, options);

@@ -87,16 +87,7 @@ inline ReportInputs report_inputs() {
     StudyResult& r = in.result;
     r.scene_name = "synthetic_hall";
     r.poses.candidates.positions = {{1.0, 1.0}, {1.0, 2.0}, {2.5, 1.0}, {2.5, 2.0}};
-    for (int p = 0; p < 4; ++p) {
-        for (int y = 0; y < 2; ++y) {
-            BasePose b;
-            b.xy = r.poses.candidates.positions[p];
-            b.yaw = y == 0 ? 0.0 : 1.5707963;
-            b.position = p;
-            b.yaw_index = y;
-            r.poses.candidates.base_poses.push_back(b);
-        }
-    }
+    r.poses.candidates.yaws = {0.0, 1.5707963};
     r.poses.candidates.start_position = 0;
     r.start = r.poses.candidates.positions[0];
     for (int b = 0; b < 8; ++b) {

@@ -34,7 +34,7 @@ const HallBStudy& hall_b() {
 }
 
 Eigen::Vector2d station_xy(const StudyResult& r, const RouteStation& s) {
-    return r.poses.candidates.base_poses[r.poses.viewpoints[s.viewpoint].base_pose].xy;
+    return r.poses.candidates.base_pose(r.poses.viewpoints[s.viewpoint].base_pose).xy;
 }
 
 TEST(StudyDrivenPath, EveryConfigurationsLegsHaveTheStationSteps) {

@@ -34,7 +34,7 @@ TEST(PoseSet, HallBColumnsPointAtTheirOwnPoses) {
         EXPECT_EQ(wrist.posture, viewpoint.posture);
     }
     EXPECT_EQ(set.cameras(Sensor::kWrist).size(), 1200u);
-    EXPECT_EQ(set.viewpoint_xy()[7], set.candidates.base_poses[1].xy);
+    EXPECT_EQ(set.viewpoint_xy()[7], set.candidates.base_pose(1).xy);
 }
 
 // A posture whose camera is too low has no wrist column; the others keep theirs.

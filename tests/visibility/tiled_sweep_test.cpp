@@ -72,8 +72,7 @@ TEST(TiledSweep, MatchesTheMaterialisedSweepAtAnyTileAndThreadCount) {
                 const SweepPart part = sweep_tiled(scorer, h.robot, candidates, sensor,
                                                    h.robot.camera, options);
                 EXPECT_EQ(part.first_base, 0);
-                EXPECT_EQ(part.end_base,
-                          static_cast<std::int64_t>(candidates.base_poses.size()));
+                EXPECT_EQ(part.end_base, candidates.base_pose_count());
                 expect_same(part, whole);
             }
         }
@@ -95,7 +94,7 @@ TEST(TiledSweep, PartsOfAdjacentRangesAppendToTheWhole) {
     const HallB& h = hall_b();
     const CandidateSet candidates = h.candidates(0.5);
     const ChangeScorer scorer(h.scene);
-    const auto bases = static_cast<std::int64_t>(candidates.base_poses.size());
+    const auto bases = candidates.base_pose_count();
     for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
         const SweepPart whole =
             sweep_tiled(scorer, h.robot, candidates, sensor, h.robot.camera);
@@ -203,15 +202,15 @@ TEST(TiledSweep, ProgressCountsUpInOrderAndAnErrorStopsTheSweep) {
     options.threads = 2;
     std::vector<std::int64_t> done;
     options.progress = [&](std::int64_t d, std::int64_t total) {
-        EXPECT_EQ(total, static_cast<std::int64_t>(candidates.base_poses.size()));
+        EXPECT_EQ(total, candidates.base_pose_count());
         done.push_back(d);
     };
     sweep_tiled(scorer, h.robot, candidates, Sensor::kChassis, h.robot.camera, options);
     ASSERT_GT(done.size(), 3u);
     EXPECT_EQ(done.front(), 0);
-    EXPECT_EQ(done.back(), static_cast<std::int64_t>(candidates.base_poses.size()));
+    EXPECT_EQ(done.back(), candidates.base_pose_count());
     // One call per tile (the threads finish them in any order), each adding a tile.
-    const std::int64_t bases = static_cast<std::int64_t>(candidates.base_poses.size());
+    const std::int64_t bases = candidates.base_pose_count();
     EXPECT_EQ(static_cast<std::int64_t>(done.size()) - 1, (bases + 63) / 64);
     for (std::size_t i = 1; i < done.size(); ++i) {
         EXPECT_GT(done[i], done[i - 1]);
@@ -250,7 +249,7 @@ TEST(TiledSweep, ProgressCountsUpInOrderAndAnErrorStopsTheSweep) {
 TEST(TiledSweep, PosesOfRangesAreThePosesOfTheWhole) {
     const HallB& h = hall_b();
     const CandidateSet candidates = h.candidates(1.0);
-    const auto bases = static_cast<std::int64_t>(candidates.base_poses.size());
+    const auto bases = candidates.base_pose_count();
     for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
         const std::vector<SensorPose> whole = sensor == Sensor::kChassis
                                                   ? chassis_poses(candidates, h.robot)

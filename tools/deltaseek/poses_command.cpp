@@ -26,7 +26,7 @@ void run(const SceneOptions& options) {
     const CandidateSet candidates = generate_candidates(inputs.scene.nominal, candidate);
     require_candidates(candidates, candidate, options, inputs);
     progress.note("poses: step 2 of 3, camera poses of " +
-                      std::to_string(candidates.base_poses.size()) + " base poses",
+                      std::to_string(candidates.base_pose_count()) + " base poses",
                   seconds_since(begin));
     const std::vector<SensorPose> chassis = chassis_poses(candidates, inputs.robot);
     const std::vector<SensorPose> wrist = wrist_poses(candidates, inputs.robot);
@@ -46,7 +46,8 @@ void run(const SceneOptions& options) {
             clean_zero(candidates.grid_origin.x(), 3),
             clean_zero(candidates.grid_origin.y(), 3), options.spacing, options.yaws);
     appendf(text, "positions   %zu\n", candidates.positions.size());
-    appendf(text, "base poses  %zu\n", candidates.base_poses.size());
+    appendf(text, "base poses  %lld\n",
+            static_cast<long long>(candidates.base_pose_count()));
     appendf(text, "chassis     %zu distinct camera poses\n", chassis.size());
     appendf(text, "wrist       %zu camera poses (%zu postures)\n", wrist.size(),
             inputs.robot.postures.size());

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -78,7 +80,10 @@ SweepOutcome sweep_share(const SweepOptions& options, Share share) {
     ProgressLine progress(progress_wanted(options.scene.quiet, stderr_is_terminal()));
     SweepOutcome outcome{load_inputs(options.scene), {}, {}, 0.0};
     const Inputs& inputs = outcome.inputs;
-    const CandidateOptions candidate = candidate_options(options.scene, inputs);
+    CandidateOptions candidate = candidate_options(options.scene, inputs);
+    // Tiles generate the poses they trace: any number of base poses fits (a 64-bit
+    // count: the grid's own limit and --yaws keep it far below that).
+    candidate.max_base_poses = std::numeric_limits<std::int64_t>::max();
     const CandidateSet candidates = generate_candidates(inputs.scene.nominal, candidate);
     require_candidates(candidates, candidate, options.scene, inputs);
     const CameraIntrinsics camera = camera_preset(inputs.robot, options.camera);
@@ -97,8 +102,7 @@ SweepOutcome sweep_share(const SweepOptions& options, Share share) {
     const auto start = std::chrono::steady_clock::now();
     // The threads sweep whole tiles, each with a one-thread kernel call (tiled_sweep.h).
     const ChangeScorer scorer(inputs.scene, {visibility.backend, 1});
-    const BaseRange range =
-        range_of_share(static_cast<std::int64_t>(candidates.base_poses.size()), share);
+    const BaseRange range = range_of_share(candidates.base_pose_count(), share);
     for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
         if (options.sensor != "both" && options.sensor != to_string(sensor)) continue;
         progress.start(std::string("sweep ") + to_string(sensor) + " poses");

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -18,6 +19,10 @@ struct CandidateOptions {
     double inflation = kDefaultInflation;       // robot circumscribed radius, metres
     std::optional<std::array<double, 4>> room;  // x0 y0 x1 y1, inclusive
     Eigen::Vector2d start_hint{0.0, 0.0};       // start = nearest position
+    // More base poses than this are refused (InputError) before anything is built:
+    // commands that hold data per pose keep the default; a tiled sweep, which holds
+    // none, raises it.
+    std::int64_t max_base_poses = 10'000'000;
 };
 
 struct BasePose {
@@ -28,15 +33,21 @@ struct BasePose {
 };
 
 // Candidate base poses (docs/model.md §4), in the reference order: positions
-// x-major then y, then yaw 0, pi/2, pi, -pi/2 (for 4 yaws).
+// x-major then y, then yaw 0, pi/2, pi, -pi/2 (for 4 yaws). Base pose b is position
+// b / yaws.size() at heading b % yaws.size(): generated on demand, never stored, so a
+// dense grid costs 16 bytes per position, not 32 per base pose.
 struct CandidateSet {
     Eigen::Vector2d grid_origin = Eigen::Vector2d::Zero();
     std::vector<Eigen::Vector2d> positions;
-    std::vector<BasePose> base_poses;  // positions.size() * yaws
-    int start_position = -1;           // index into positions; -1 when none
+    std::vector<double> yaws;  // candidate_yaws(CandidateOptions::yaws)
+    int start_position = -1;   // index into positions; -1 when none
     Eigen::Vector2d start() const;
-};
 
+    // positions.size() * yaws.size().
+    std::int64_t base_pose_count() const;
+    // Base pose b, 0 <= b < base_pose_count() (not checked: the caller's loop bound).
+    BasePose base_pose(std::int64_t b) const;
+};
 // The headings of `count` equally spaced yaws in the reference order and values:
 // for 4, {0, 1.5707963, 3.1415927, -1.5707963}.
 std::vector<double> candidate_yaws(int count);

@@ -18,8 +18,8 @@ const char* to_string(Sensor sensor);
 // world_from_camera (body frame: +x optical axis, +y left, +z up).
 struct SensorPose {
     Sensor sensor = Sensor::kChassis;
-    int base_pose = 0;  // index into CandidateSet::base_poses
-    int posture = -1;   // index into Robot::postures; -1 for the chassis camera
+    std::int64_t base_pose = 0;  // CandidateSet::base_pose(base_pose)
+    int posture = -1;            // index into Robot::postures; -1 for the chassis camera
     Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
 };
 
@@ -36,6 +36,10 @@ std::vector<SensorPose> wrist_poses(const CandidateSet& candidates, const Robot&
 // range is not within the candidates' base poses.
 std::vector<SensorPose> sensor_poses(const CandidateSet& candidates, const Robot& robot,
                                      Sensor sensor, std::int64_t first, std::int64_t end);
+// The same into `poses` (cleared first), whose storage a tiled sweep reuses tile
+// after tile instead of allocating and faulting in fresh pages for each.
+void sensor_poses(const CandidateSet& candidates, const Robot& robot, Sensor sensor,
+                  std::int64_t first, std::int64_t end, std::vector<SensorPose>& poses);
 
 // The postures whose wrist camera is at or above the arm's min_camera_height, in
 // posture order: the same at every base pose.

@@ -89,7 +89,7 @@ Trajectory route_trajectory(const RouteResult& route, const ArmModel& model,
     trajectory.id = "route";
     for (const RouteStation& station : route.stations) {
         const Viewpoint& v = model.poses.viewpoints[station.viewpoint];
-        const BasePose& base = model.poses.candidates.base_poses[v.base_pose];
+        const BasePose& base = model.poses.candidates.base_pose(v.base_pose);
         std::vector<TrajectoryCamera> cameras;
         for (const Sensor sensor : {Sensor::kWrist, Sensor::kChassis}) {
             if (!uses(sensors, sensor)) continue;
@@ -185,7 +185,7 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
         viewpoint_sites(models[0].viewpoint_xy).sites;  // the same for every arm
     const std::vector<Eigen::Vector2d>& positions = models[0].poses.candidates.positions;
     result.positions = static_cast<int>(positions.size());
-    result.base_poses = static_cast<int>(models[0].poses.candidates.base_poses.size());
+    result.base_poses = static_cast<int>(models[0].poses.candidates.base_pose_count());
 
     OccupancyGridOptions grid_options;
     grid_options.inflation = options.candidates.inflation;

@@ -17,13 +17,12 @@ namespace {
 // docs/model.md §4: grid bounds are inclusive within this tolerance.
 constexpr double kGridTolerance = 1e-9;
 
-// Bounds before allocation. Every grid point is tested against every blocking element,
-// and each pose costs 32 bytes here and ~700 downstream (a camera pose per sensor, 5
-// sensors x 128 bytes, and a count byte per target): 1e7 poses stay under 8 GB. Hall
-// B at 0.1 m and 16 headings has 1e5 poses; a 300 m x 300 m storey at 0.25 m has 1.4e6
-// grid points.
+// Bounds before allocation. Every grid point is tested against every blocking element
+// and each free one costs 16 bytes: a 300 m x 300 m storey at 0.25 m has 1.4e6 grid
+// points. Base poses cost nothing here (generated on demand); the commands that hold
+// ~700 bytes per pose downstream (a camera pose per sensor and a count per target)
+// keep CandidateOptions::max_base_poses at 1e7, under 8 GB.
 constexpr double kMaxGridPoints = 1e7;
-constexpr double kMaxPoses = 1e7;
 
 std::string short_number(double value) {
     char text[32];
@@ -44,6 +43,19 @@ Eigen::Vector2d CandidateSet::start() const {
     if (start_position < 0)
         return Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN());
     return positions[start_position];
+}
+
+std::int64_t CandidateSet::base_pose_count() const {
+    return static_cast<std::int64_t>(positions.size()) *
+           static_cast<std::int64_t>(yaws.size());
+}
+
+BasePose CandidateSet::base_pose(std::int64_t b) const {
+    const auto headings = static_cast<std::int64_t>(yaws.size());
+    const auto position = static_cast<int>(b / headings);
+    const auto heading = static_cast<int>(b % headings);
+    return {positions[static_cast<std::size_t>(position)],
+            yaws[static_cast<std::size_t>(heading)], position, heading};
 }
 
 std::vector<double> candidate_yaws(int count) {
@@ -107,19 +119,15 @@ CandidateSet generate_candidates(const Scene& nominal, const CandidateOptions& o
     }
 
     const double poses = static_cast<double>(set.positions.size()) * options.yaws;
-    if (poses > kMaxPoses) {
-        throw InputError(file, "the candidate set would have " + short_number(poses) +
-                                   " poses (limit " + short_number(kMaxPoses) +
-                                   "): " + std::to_string(set.positions.size()) +
-                                   " positions x " + std::to_string(options.yaws) +
-                                   " headings");
+    if (poses > static_cast<double>(options.max_base_poses)) {
+        throw InputError(
+            file, "the candidate set would have " + short_number(poses) +
+                      " poses (limit " +
+                      short_number(static_cast<double>(options.max_base_poses)) +
+                      "): " + std::to_string(set.positions.size()) + " positions x " +
+                      std::to_string(options.yaws) + " headings");
     }
-    const std::vector<double> yaws = candidate_yaws(options.yaws);
-    for (int p = 0; p < static_cast<int>(set.positions.size()); ++p) {
-        for (int k = 0; k < static_cast<int>(yaws.size()); ++k) {
-            set.base_poses.push_back({set.positions[p], yaws[k], p, k});
-        }
-    }
+    set.yaws = candidate_yaws(options.yaws);
 
     double best = std::numeric_limits<double>::infinity();
     for (int p = 0; p < static_cast<int>(set.positions.size()); ++p) {

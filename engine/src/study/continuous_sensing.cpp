@@ -40,7 +40,7 @@ std::vector<Sample> route_samples(const ConfigurationResult& result,
     int posture = spawn_posture(robot);
     for (int s = 0; s < static_cast<int>(stations.size()); ++s) {
         const Viewpoint& viewpoint = study.poses.viewpoints[stations[s].viewpoint];
-        const BasePose& station = study.poses.candidates.base_poses[viewpoint.base_pose];
+        const BasePose& station = study.poses.candidates.base_pose(viewpoint.base_pose);
         const DrivenPath& leg = result.legs.at(s);
         // Arriving: the heading of the last move, or (no move) the heading it had.
         double heading = s > 0 ? samples.back().base.yaw : station.yaw;

@@ -399,9 +399,9 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
             const int v = r.route.stations[s].viewpoint;
             if (v < 0 || v >= static_cast<int>(result.poses.viewpoints.size())) continue;
             const int b = result.poses.viewpoints[v].base_pose;
-            if (b < 0 || b >= static_cast<int>(result.poses.candidates.base_poses.size()))
+            if (b < 0 || b >= static_cast<int>(result.poses.candidates.base_pose_count()))
                 continue;
-            const Point xy = result.poses.candidates.base_poses[b].xy;
+            const Point xy = result.poses.candidates.base_pose(b).xy;
             if (previous && (*previous - xy).norm() <= 1e-9) continue;
             previous = xy;
             ++stop_count;

@@ -25,7 +25,7 @@ std::string visibility_matrix_rows(std::span<const SensorPose> poses,
     std::string csv;
     for (int p = 0; p < static_cast<int>(poses.size()); ++p) {
         const SensorPose& pose = poses[p];
-        const BasePose& base = candidates.base_poses[pose.base_pose];
+        const BasePose& base = candidates.base_pose(pose.base_pose);
         csv += std::string(to_string(pose.sensor)) + "," + fixed(base.xy.x(), 6) + "," +
                fixed(base.xy.y(), 6) + "," + fixed(base.yaw, 7) + "," +
                (pose.posture < 0 ? "" : csv_cell(robot.postures[pose.posture].name));

@@ -21,7 +21,7 @@ namespace {
 
 json pose_entry(const SensorPose& pose, const CandidateSet& candidates,
                 const Robot& robot) {
-    const BasePose& base = candidates.base_poses[pose.base_pose];
+    const BasePose& base = candidates.base_pose(pose.base_pose);
     json entry;
     entry["sensor"] = to_string(pose.sensor);
     entry["base"] = {rounded(base.xy.x()), rounded(base.xy.y()), rounded(base.yaw, 7)};
@@ -211,7 +211,7 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
         json stations = json::array();
         for (const RouteStation& s : r.route.stations) {
             const Viewpoint& v = study.poses.viewpoints[s.viewpoint];
-            const BasePose& base = study.poses.candidates.base_poses[v.base_pose];
+            const BasePose& base = study.poses.candidates.base_pose(v.base_pose);
             stations.push_back(
                 {{"base",
                   {rounded(base.xy.x()), rounded(base.xy.y()), rounded(base.yaw, 7)}},
@@ -276,7 +276,7 @@ std::string study_json(const Provenance& provenance, const StudyResult& study,
         }
     }
     doc["chassis_capability"] = std::move(chassis_capability);
-    doc["candidate_base_poses"] = study.poses.candidates.base_poses.size();
+    doc["candidate_base_poses"] = study.poses.candidates.base_pose_count();
     doc["start"] = rounded(study.start);
     doc["median_distance_m"] = {{"chassis", optional_number(study.median_chassis, 3)},
                                 {"wrist", optional_number(study.median_wrist, 3)}};
@@ -329,7 +329,7 @@ std::string poses_json(const Provenance& provenance, const CandidateSet& candida
                        const std::vector<SensorPose>& wrist) {
     json doc;
     doc["positions"] = candidates.positions.size();
-    doc["base_poses"] = candidates.base_poses.size();
+    doc["base_poses"] = candidates.base_pose_count();
     doc["sensor_poses"] = {{"chassis", chassis.size()}, {"wrist", wrist.size()}};
     doc["grid_origin"] = rounded(candidates.grid_origin);
     doc["start"] =

@@ -353,9 +353,9 @@ std::optional<Eigen::Vector2d> station_xy(const StudyResult& result,
         return std::nullopt;
     }
     const int b = result.poses.viewpoints[station.viewpoint].base_pose;
-    if (b < 0 || b >= static_cast<int>(result.poses.candidates.base_poses.size()))
+    if (b < 0 || b >= static_cast<int>(result.poses.candidates.base_pose_count()))
         return std::nullopt;
-    return result.poses.candidates.base_poses[b].xy;
+    return result.poses.candidates.base_pose(b).xy;
 }
 
 void routes_section(std::string& out, const StudyResult& result, const Robot& robot) {
@@ -407,9 +407,8 @@ void routes_section(std::string& out, const StudyResult& result, const Robot& ro
                 posture = posture_name(robot, v.posture);
                 if (v.base_pose >= 0 &&
                     v.base_pose <
-                        static_cast<int>(result.poses.candidates.base_poses.size())) {
-                    const BasePose& base =
-                        result.poses.candidates.base_poses[v.base_pose];
+                        static_cast<int>(result.poses.candidates.base_pose_count())) {
+                    const BasePose& base = result.poses.candidates.base_pose(v.base_pose);
                     x = fixed(base.xy.x(), 3);
                     y = fixed(base.xy.y(), 3);
                     yaw = fixed(base.yaw, 4);
@@ -490,7 +489,7 @@ std::string study_markdown(const StudyResult& result, const SceneBundle& bundle,
     if (!robot.name.empty()) out += " (robot " + md(robot.name) + ")";
     out +=
         ". Candidate poses: " + std::to_string(result.poses.candidates.positions.size()) +
-        " positions, " + std::to_string(result.poses.candidates.base_poses.size()) +
+        " positions, " + std::to_string(result.poses.candidates.base_pose_count()) +
         " base poses, " + std::to_string(result.chassis_capability.poses.size()) +
         " distinct chassis and " + std::to_string(result.wrist_capability.poses.size()) +
         " wrist camera poses (" + std::to_string(robot.postures.size()) +

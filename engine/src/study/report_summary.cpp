@@ -93,10 +93,11 @@ std::string continuous_summary(const StudyResult& study, const SceneBundle& bund
 
 std::string study_summary(const StudyResult& study, const SceneBundle& bundle) {
     std::string text = format(
-        "deltaseek study: %s, %zu changes, %zu candidate base poses, start (%.3f, "
+        "deltaseek study: %s, %zu changes, %lld candidate base poses, start (%.3f, "
         "%.3f)\n",
         study.scene_name.c_str(), bundle.scenario.changes.size(),
-        study.poses.candidates.base_poses.size(), study.start.x(), study.start.y());
+        static_cast<long long>(study.poses.candidates.base_pose_count()), study.start.x(),
+        study.start.y());
     for (const ConfigurationResult& r : study.configurations) {
         const char* name = to_string(r.configuration);
         // Per observability class, in first-appearance order.

@@ -94,7 +94,7 @@ StudyResult run_study(const SceneBundle& bundle, const Robot& robot,
         build_pose_set(generate_candidates(bundle.nominal, options.candidates), robot);
     const CandidateSet& candidates = study.poses.candidates;
     say(options, "candidates: " + std::to_string(candidates.positions.size()) +
-                     " positions, " + std::to_string(candidates.base_poses.size()) +
+                     " positions, " + std::to_string(candidates.base_pose_count()) +
                      " base poses");
     if (candidates.positions.empty()) {
         throw InputError(bundle.nominal.path, "no free candidate position in the room");

@@ -10,7 +10,7 @@ PoseSet build_pose_set(CandidateSet candidates, const Robot& robot) {
     // wrist_poses() walks base poses, then postures, as the viewpoints do, leaving out
     // the too-low cameras: one pass pairs them.
     std::size_t next = 0;
-    const int bases = static_cast<int>(set.candidates.base_poses.size());
+    const int bases = static_cast<int>(set.candidates.base_pose_count());
     for (int b = 0; b < bases; ++b) {
         for (int k = 0; k < static_cast<int>(robot.postures.size()); ++k) {
             set.viewpoints.push_back({b, k});
@@ -43,7 +43,7 @@ std::vector<Eigen::Vector2d> PoseSet::viewpoint_xy() const {
     std::vector<Eigen::Vector2d> xy;
     xy.reserve(viewpoints.size());
     for (const Viewpoint& v : viewpoints)
-        xy.push_back(candidates.base_poses[v.base_pose].xy);
+        xy.push_back(candidates.base_pose(v.base_pose).xy);
     return xy;
 }
 

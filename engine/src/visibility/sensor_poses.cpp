@@ -38,24 +38,23 @@ std::int64_t sensor_poses_per_base(const Robot& robot, Sensor sensor) {
                : static_cast<std::int64_t>(wrist_postures(robot).size());
 }
 
-std::vector<SensorPose> sensor_poses(const CandidateSet& candidates, const Robot& robot,
-                                     Sensor sensor, std::int64_t first,
-                                     std::int64_t end) {
-    const auto bases = static_cast<std::int64_t>(candidates.base_poses.size());
+void sensor_poses(const CandidateSet& candidates, const Robot& robot, Sensor sensor,
+                  std::int64_t first, std::int64_t end, std::vector<SensorPose>& poses) {
+    const auto bases = candidates.base_pose_count();
     if (first < 0 || end < first || end > bases) {
         throw std::invalid_argument("sensor_poses: base pose range [" +
                                     std::to_string(first) + ", " + std::to_string(end) +
                                     ") is not within [0, " + std::to_string(bases) + ")");
     }
-    std::vector<SensorPose> poses;
+    poses.clear();
     if (sensor == Sensor::kChassis) {
         poses.reserve(static_cast<std::size_t>(end - first));
         for (std::int64_t b = first; b < end; ++b) {
-            poses.push_back({Sensor::kChassis, static_cast<int>(b), -1,
-                             world_from_camera(candidates.base_poses[b], robot,
+            poses.push_back({Sensor::kChassis, b, -1,
+                             world_from_camera(candidates.base_pose(b), robot,
                                                Sensor::kChassis, -1)});
         }
-        return poses;
+        return;
     }
     // The arm's postures do not depend on the base pose: solve them once.
     const std::vector<int> kept = wrist_postures(robot);
@@ -64,26 +63,33 @@ std::vector<SensorPose> sensor_poses(const CandidateSet& candidates, const Robot
         base_from_camera.push_back(base_from_wrist_camera(robot, robot.postures[k].q));
     poses.reserve(static_cast<std::size_t>(end - first) * kept.size());
     for (std::int64_t b = first; b < end; ++b) {
-        const BasePose& base = candidates.base_poses[b];
+        const BasePose base = candidates.base_pose(b);
         const Eigen::Isometry3d world_from_platform =
             world_from_base(base.xy.x(), base.xy.y(), base.yaw);
         for (std::size_t i = 0; i < kept.size(); ++i) {
-            poses.push_back({Sensor::kWrist, static_cast<int>(b), kept[i],
-                             world_from_platform * base_from_camera[i]});
+            poses.push_back(
+                {Sensor::kWrist, b, kept[i], world_from_platform * base_from_camera[i]});
         }
     }
+}
+
+std::vector<SensorPose> sensor_poses(const CandidateSet& candidates, const Robot& robot,
+                                     Sensor sensor, std::int64_t first,
+                                     std::int64_t end) {
+    std::vector<SensorPose> poses;
+    sensor_poses(candidates, robot, sensor, first, end, poses);
     return poses;
 }
 
 std::vector<SensorPose> chassis_poses(const CandidateSet& candidates,
                                       const Robot& robot) {
     return sensor_poses(candidates, robot, Sensor::kChassis, 0,
-                        static_cast<std::int64_t>(candidates.base_poses.size()));
+                        candidates.base_pose_count());
 }
 
 std::vector<SensorPose> wrist_poses(const CandidateSet& candidates, const Robot& robot) {
     return sensor_poses(candidates, robot, Sensor::kWrist, 0,
-                        static_cast<std::int64_t>(candidates.base_poses.size()));
+                        candidates.base_pose_count());
 }
 
 }  // namespace deltaseek

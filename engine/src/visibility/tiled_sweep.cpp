@@ -116,7 +116,7 @@ SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
                       const CandidateSet& candidates, Sensor sensor,
                       const CameraIntrinsics& intrinsics, std::int64_t first_base,
                       std::int64_t end_base, const TiledSweepOptions& options) {
-    const auto bases = static_cast<std::int64_t>(candidates.base_poses.size());
+    const auto bases = candidates.base_pose_count();
     if (first_base < 0 || end_base < first_base || end_base > bases) {
         throw std::invalid_argument("sweep_tiled: base pose range [" +
                                     std::to_string(first_base) + ", " +
@@ -130,7 +130,12 @@ SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
     const std::int64_t per_base = sensor_poses_per_base(robot, sensor);
     const std::int64_t tile_bases = std::max<std::int64_t>(
         1, options.tile_poses / std::max<std::int64_t>(1, per_base));
-    const std::int64_t total = (end_base - first_base) * per_base;
+    std::int64_t total = 0;
+    if (__builtin_mul_overflow(end_base - first_base, per_base, &total)) {
+        throw std::invalid_argument(
+            "sweep_tiled: " + std::to_string(end_base - first_base) + " base poses x " +
+            std::to_string(per_base) + " sensor poses each overflow a 64-bit count");
+    }
 
     SweepPart result;
     result.sensor = sensor;
@@ -161,7 +166,7 @@ SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
                                 std::vector<SensorPose>& poses, EvidenceCounts& counts) {
         const std::int64_t first = first_base + t * tile_bases;
         const std::int64_t end = std::min(end_base, first + tile_bases);
-        poses = sensor_poses(candidates, robot, sensor, first, end);
+        sensor_poses(candidates, robot, sensor, first, end, poses);
         cameras.clear();
         for (const SensorPose& pose : poses) cameras.push_back(pose.world_from_camera);
         VisibilityStats stats;
@@ -246,7 +251,7 @@ SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
                       const CameraIntrinsics& intrinsics,
                       const TiledSweepOptions& options) {
     return sweep_tiled(scorer, robot, candidates, sensor, intrinsics, 0,
-                       static_cast<std::int64_t>(candidates.base_poses.size()), options);
+                       candidates.base_pose_count(), options);
 }
 
 }  // namespace deltaseek
