@@ -1,5 +1,8 @@
 // deltaseek sweep: the exhaustive capability of each embodiment, |Q_e| per change.
+// With --shard K/N, the exact part of share K of N, for `deltaseek merge`.
+#include <charconv>
 #include <memory>
+#include <optional>
 
 #include "command_registry.h"
 #include "sweep_run.h"
@@ -7,21 +10,67 @@
 namespace deltaseek::cli {
 namespace {
 
-void run(const SweepOptions& options) {
-    const SweepOutcome outcome = sweep_share(options);
-    emit(options.scene, sweep_document(options, outcome.provenance, outcome.parts,
-                                       outcome.inputs.scene.scenario, outcome.seconds));
+constexpr int kMaxShards = 1000000;
+
+// "K/N" with 1 <= K <= N <= kMaxShards, as the Share of index K - 1.
+Share shard_named(const std::string& text) {
+    const auto fail = [&text]() -> Share {
+        throw InputError("--shard",
+                         "must be K/N with 1 <= K <= N <= " + std::to_string(kMaxShards) +
+                             ", got '" + text + "'");
+    };
+    const std::size_t slash = text.find('/');
+    if (slash == std::string::npos) return fail();
+    const auto whole = [&](std::size_t begin, std::size_t end, int& value) {
+        const char* first = text.data() + begin;
+        const char* last = text.data() + end;
+        const auto [ptr, error] = std::from_chars(first, last, value);
+        return first != last && error == std::errc() && ptr == last;
+    };
+    int k = 0, n = 0;
+    if (!whole(0, slash, k) || !whole(slash + 1, text.size(), n)) return fail();
+    if (n < 1 || n > kMaxShards || k < 1 || k > n) return fail();
+    return {k - 1, n};
+}
+
+void run(const SweepOptions& options, const std::string& shard) {
+    if (shard.empty()) {
+        const SweepOutcome outcome = sweep_share(options);
+        emit(options.scene,
+             sweep_document(options, outcome.provenance, outcome.parts,
+                            outcome.inputs.scene.scenario, outcome.seconds));
+        return;
+    }
+    const Share share = shard_named(shard);
+    const SweepOutcome outcome = sweep_share(options, share);
+    SweepPartFile part;
+    part.share = share;
+    part.content_hash =
+        sweep_content_hash(outcome.provenance, options.backend, share.count);
+    part.deltaseek_version = build_info().version;
+    part.deltaseek_commit = build_info().commit;
+    part.backend = options.backend;
+    part.provenance = outcome.provenance;
+    part.changes = change_labels(outcome.inputs.scene.scenario);
+    part.seconds = outcome.seconds;
+    part.base_poses.assign(outcome.parts.size(), outcome.base_poses);
+    part.parts = outcome.parts;
+    emit(options.scene, sweep_part_json(part));
 }
 
 void setup(CLI::App& app) {
     auto options = std::make_shared<SweepOptions>();
+    auto shard = std::make_shared<std::string>();
     CLI::App* command = app.add_subcommand(
         "sweep",
         "Exhaustive capability: for every change, the number of distinct sensor poses "
         "that observe it admissibly (V >= 0.05) and the best V, by ray tracing every "
         "candidate pose against the as-built scene (docs/model.md section 5).");
     add_sweep_options(*command, *options);
-    command->callback([options] { run(*options); });
+    command->add_option("--shard", *shard,
+                        "Sweep only share K of N of the base poses and write its exact "
+                        "part file (JSON) for `deltaseek merge` (docs/sweep.md)");
+    command->callback([options, shard] { run(*options, *shard); });
 }
 
 const bool registered = register_command(30, setup);

@@ -16,15 +16,15 @@ int width_of(std::size_t value) { return static_cast<int>(std::to_string(value).
 
 // Column widths come from the data, so the table stays aligned for any id length and
 // any pose count; the minimums are those of the default scene's table.
-std::string sweep_table(const std::vector<SweepPart>& sweeps, const Scenario& scenario,
-                        std::int64_t rays, double seconds) {
+std::string sweep_table(const std::vector<SweepPart>& sweeps,
+                        const std::vector<ChangeLabel>& changes, std::int64_t rays,
+                        double seconds) {
     int id_width = 26, class_width = 10, type_width = 11, count_width = 5;
-    for (const Change& change : scenario.changes) {
+    for (const ChangeLabel& change : changes) {
         id_width = std::max(id_width, static_cast<int>(change.id.size()));
         class_width =
             std::max(class_width, static_cast<int>(change.observability_class.size()));
-        type_width = std::max(
-            type_width, static_cast<int>(std::string(to_string(change.type)).size()));
+        type_width = std::max(type_width, static_cast<int>(change.type.size()));
     }
     for (const SweepPart& c : sweeps)
         count_width = std::max(count_width, width_of(static_cast<std::size_t>(c.poses)));
@@ -39,10 +39,10 @@ std::string sweep_table(const std::vector<SweepPart>& sweeps, const Scenario& sc
                 static_cast<std::size_t>(c.poses), "best V");
     }
     appendf(text, "\n");
-    for (std::size_t i = 0; i < scenario.changes.size(); ++i) {
-        const Change& change = scenario.changes[i];
+    for (std::size_t i = 0; i < changes.size(); ++i) {
+        const ChangeLabel& change = changes[i];
         appendf(text, "%-*s %-*s %-*s", id_width, change.id.c_str(), class_width,
-                change.observability_class.c_str(), type_width, to_string(change.type));
+                change.observability_class.c_str(), type_width, change.type.c_str());
         for (const SweepPart& c : sweeps) {
             appendf(text, " %*lld %6.4f", column_width,
                     static_cast<long long>(c.admissible[i]),
@@ -76,7 +76,7 @@ void add_sweep_options(CLI::App& command, SweepOptions& options) {
 
 SweepOutcome sweep_share(const SweepOptions& options, Share share) {
     ProgressLine progress(progress_wanted(options.scene.quiet, stderr_is_terminal()));
-    SweepOutcome outcome{load_inputs(options.scene), {}, {}, 0.0};
+    SweepOutcome outcome{load_inputs(options.scene), {}, {}, 0.0, 0};
     const Inputs& inputs = outcome.inputs;
     const CandidateOptions candidate = candidate_options(options.scene, inputs);
     const CandidateSet candidates = generate_candidates(inputs.scene.nominal, candidate);
@@ -97,8 +97,8 @@ SweepOutcome sweep_share(const SweepOptions& options, Share share) {
     const auto start = std::chrono::steady_clock::now();
     // The threads sweep whole tiles, each with a one-thread kernel call (tiled_sweep.h).
     const ChangeScorer scorer(inputs.scene, {visibility.backend, 1});
-    const BaseRange range =
-        range_of_share(static_cast<std::int64_t>(candidates.base_poses.size()), share);
+    outcome.base_poses = static_cast<std::int64_t>(candidates.base_poses.size());
+    const BaseRange range = range_of_share(outcome.base_poses, share);
     for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
         if (options.sensor != "both" && options.sensor != to_string(sensor)) continue;
         progress.start(std::string("sweep ") + to_string(sensor) + " poses");
@@ -133,10 +133,17 @@ SweepOutcome sweep_share(const SweepOptions& options, Share share) {
 std::string sweep_document(const SweepOptions& options, const Provenance& provenance,
                            const std::vector<SweepPart>& parts, const Scenario& scenario,
                            double seconds) {
-    if (options.scene.json) return sweep_json(provenance, parts, scenario, seconds);
+    return sweep_document(options.scene.json, provenance, parts, change_labels(scenario),
+                          seconds);
+}
+
+std::string sweep_document(bool json, const Provenance& provenance,
+                           const std::vector<SweepPart>& parts,
+                           const std::vector<ChangeLabel>& changes, double seconds) {
+    if (json) return sweep_json(provenance, parts, changes, seconds);
     std::int64_t rays = 0;
     for (const SweepPart& part : parts) rays += part.stats.rays;
-    return sweep_table(parts, scenario, rays, seconds);
+    return sweep_table(parts, changes, rays, seconds);
 }
 
 }  // namespace deltaseek::cli

@@ -33,6 +33,7 @@ struct SweepOutcome {
     Provenance provenance;
     std::vector<SweepPart> parts;
     double seconds = 0.0;
+    std::int64_t base_poses = 0;  // every base pose of the candidates, not the share's
 };
 
 // Sweeps share `share` of the base poses (range_of_share() of each embodiment's base
@@ -43,5 +44,10 @@ SweepOutcome sweep_share(const SweepOptions& options, Share share = {});
 std::string sweep_document(const SweepOptions& options, const Provenance& provenance,
                            const std::vector<SweepPart>& parts, const Scenario& scenario,
                            double seconds);
+
+// The same from the changes' labels (change_labels()), as `deltaseek merge` prints it.
+std::string sweep_document(bool json, const Provenance& provenance,
+                           const std::vector<SweepPart>& parts,
+                           const std::vector<ChangeLabel>& changes, double seconds);
 
 }  // namespace deltaseek::cli

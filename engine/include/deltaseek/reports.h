@@ -12,6 +12,7 @@
 #include "deltaseek/robot.h"
 #include "deltaseek/sensor_poses.h"
 #include "deltaseek/study.h"
+#include "deltaseek/sweep_parts.h"
 #include "deltaseek/tiled_sweep.h"
 
 namespace deltaseek {
@@ -40,6 +41,10 @@ std::string sweep_json(const Provenance& provenance,
 // its base poses): byte for byte what the Capability overload prints for those sweeps.
 std::string sweep_json(const Provenance& provenance, const std::vector<SweepPart>& sweeps,
                        const Scenario& scenario, double seconds);
+// The same from the changes' labels (change_labels()), as `deltaseek merge` prints it
+// from part files without the scenario.
+std::string sweep_json(const Provenance& provenance, const std::vector<SweepPart>& sweeps,
+                       const std::vector<ChangeLabel>& changes, double seconds);
 
 // The study document (README "deltaseek study"): per configuration and change the
 // route outcome, the exhaustive capability, medians, path statistics, envelope and

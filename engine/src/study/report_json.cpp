@@ -62,7 +62,8 @@ SweepSummary summary_of(const SweepPart& part) {
             part.admissible, part.best_values()};
 }
 
-json sweep_entry(const std::vector<SweepSummary>& sweeps, const Scenario& scenario) {
+json sweep_entry(const std::vector<SweepSummary>& sweeps,
+                 const std::vector<ChangeLabel>& changes) {
     json entry;
     std::size_t poses = 0;
     std::int64_t rays = 0;
@@ -75,15 +76,15 @@ json sweep_entry(const std::vector<SweepSummary>& sweeps, const Scenario& scenar
     entry["rays"] = rays;
     json counts = json::object();
     json best = json::object();
-    for (std::size_t i = 0; i < scenario.changes.size(); ++i) {
+    for (std::size_t i = 0; i < changes.size(); ++i) {
         std::int64_t count = 0;
         double v = 0.0;
         for (const SweepSummary& c : sweeps) {
             count += c.counts[i];
             v = std::max(v, c.best[i]);
         }
-        counts[scenario.changes[i].id] = count;
-        best[scenario.changes[i].id] = rounded(v, 4);
+        counts[changes[i].id] = count;
+        best[changes[i].id] = rounded(v, 4);
     }
     entry["counts"] = std::move(counts);
     entry["best"] = std::move(best);
@@ -294,12 +295,12 @@ namespace {
 
 std::string sweep_document(const Provenance& provenance,
                            const std::vector<SweepSummary>& sweeps,
-                           const Scenario& scenario, double seconds) {
-    json doc = sweep_entry(sweeps, scenario);
+                           const std::vector<ChangeLabel>& changes, double seconds) {
+    json doc = sweep_entry(sweeps, changes);
     if (sweeps.size() > 1) {
         json per_sensor = json::object();
         for (const SweepSummary& c : sweeps) {
-            per_sensor[to_string(c.sensor)] = sweep_entry({c}, scenario);
+            per_sensor[to_string(c.sensor)] = sweep_entry({c}, changes);
         }
         doc["per_sensor"] = std::move(per_sensor);
     }
@@ -314,14 +315,19 @@ std::string sweep_json(const Provenance& provenance,
                        double seconds) {
     std::vector<SweepSummary> summaries;
     for (const Capability& c : sweeps) summaries.push_back(summary_of(c));
-    return sweep_document(provenance, summaries, scenario, seconds);
+    return sweep_document(provenance, summaries, change_labels(scenario), seconds);
 }
 
 std::string sweep_json(const Provenance& provenance, const std::vector<SweepPart>& sweeps,
                        const Scenario& scenario, double seconds) {
+    return sweep_json(provenance, sweeps, change_labels(scenario), seconds);
+}
+
+std::string sweep_json(const Provenance& provenance, const std::vector<SweepPart>& sweeps,
+                       const std::vector<ChangeLabel>& changes, double seconds) {
     std::vector<SweepSummary> summaries;
     for (const SweepPart& part : sweeps) summaries.push_back(summary_of(part));
-    return sweep_document(provenance, summaries, scenario, seconds);
+    return sweep_document(provenance, summaries, changes, seconds);
 }
 
 std::string poses_json(const Provenance& provenance, const CandidateSet& candidates,
