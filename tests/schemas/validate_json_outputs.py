@@ -3,7 +3,7 @@
 
 Usage: validate_json_outputs.py DELTASEEK_BINARY SCHEMA_DIR [WORK_DIR]
 
-Runs poses, envelope, sweep (both sensors and one), paths, study (stdout and
+Runs poses, envelope, sweep (both sensors and one, two --shard parts and their merge), paths, study (stdout and
 study.json of --out) and replay (a trajectory written here; stdout and replay.json of
 --out DIR) on the shipped scene, and checks each document against its
 schema, header included. Exits 1 on the first document that does not validate,
@@ -97,6 +97,17 @@ def main():
         check(store, "replay.schema.json",
               json.loads((pathlib.Path(replay_out) / "replay.json").read_text()),
               "replay --out DIR: replay.json")
+        # Shards: each part file against sweep-part.schema.json, their merge against the
+        # sweep's.
+        part_paths = []
+        for k in (1, 2):
+            part = run(binary, ["sweep", "--sensor", "both", "--quiet", "--shard", f"{k}/2"])
+            check(store, "sweep-part.schema.json", part, f"deltaseek sweep --shard {k}/2")
+            part_path = pathlib.Path(work) / f"part-{k}.json"
+            part_path.write_text(json.dumps(part))
+            part_paths.append(str(part_path))
+        check(store, "sweep.schema.json", run(binary, ["merge", "--json", *part_paths]),
+              "deltaseek merge --json part-1.json part-2.json")
         # A generated storey: unreachable pairs, a study with no changes.
         storey = pathlib.Path(work) / "storey"
         subprocess.run([binary, "generate", "storey", "--seed", "1", "--out", str(storey)],
