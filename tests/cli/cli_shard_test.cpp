@@ -275,7 +275,7 @@ TEST_F(CliMergeRefuses, PartsOfOtherOptions) {
         0);
     expect_refused(part(1) + " " + other + " " + part(3),
                    other + ": content hash differs from " + part(1) +
-                       "'s: a sweep of other inputs; differing: option spacing (0.25 vs "
+                       "'s: a run of other inputs; differing: option spacing (0.25 vs "
                        "0.5)");
 }
 
@@ -296,7 +296,7 @@ TEST_F(CliMergeRefuses, PartsOfAnotherScenarioNameTheFile) {
         json::parse(test::read_file(other))["provenance"]["files"][2]["sha256"];
     expect_refused(other + " " + part(2) + " " + part(1),
                    other + ": content hash differs from " + part(1) +
-                       "'s: a sweep of other inputs; differing: the scenario file " +
+                       "'s: a run of other inputs; differing: the scenario file " +
                        scenario + " (sha256 " + theirs.substr(0, 12) + " vs " +
                        ours.substr(0, 12) + ")");
 }
@@ -307,7 +307,7 @@ TEST_F(CliMergeRefuses, PartsOfAnotherBackend) {
         test::run_cli(kSweep + " --backend scalar --shard 2/3 --out " + other).status, 0);
     expect_refused(part(1) + " " + other + " " + part(3),
                    other + ": content hash differs from " + part(1) +
-                       "'s: a sweep of other inputs; differing: the backend (scalar vs "
+                       "'s: a run of other inputs; differing: the backend (scalar vs "
                        "embree)");
 }
 
@@ -432,12 +432,126 @@ TEST_F(CliMergeRefuses, AnotherBuild) {
     expect_refused(part(1) + " " + old + " " + part(3),
                    old + ": written by deltaseek " + version +
                        " (commit 0000000), this is " + version + " (commit " + commit +
-                       "): merge with the deltaseek that swept");
+                       "): merge with the deltaseek that wrote the parts");
 }
 
 TEST_F(CliMergeRefuses, AFileThatCannotBeRead) {
     const std::string none = file("none.json");
     expect_refused(part(1) + " " + none, none + ": cannot open for reading");
+}
+
+}  // namespace
+}  // namespace deltaseek
+
+namespace deltaseek {
+namespace {
+
+// The synthetic storey, three seeds, both arm settings and distance models, random tie
+// orders: every part of a comparison's result.
+const std::string kCompare =
+    "compare --storey-seed 1 --seeds 5..7 --spacing 3 --budget 20 --arm both "
+    "--distance both --tie-break random --tie-seeds 2";
+
+std::vector<std::string> compare_parts(const fs::path& dir, int count,
+                                       const std::string& extra = "") {
+    std::vector<std::string> paths;
+    for (int k = 1; k <= count; ++k) {
+        const std::string path = (dir / ("c-" + std::to_string(k) + ".json")).string();
+        const auto result =
+            test::run_cli(kCompare + extra + " --shard " + std::to_string(k) + "/" +
+                          std::to_string(count) + " --out " + path);
+        EXPECT_EQ(result.status, 0) << result.err;
+        EXPECT_EQ(result.out, "");
+        paths.push_back(path);
+    }
+    return paths;
+}
+
+TEST(CliCompareShard, MergedPartsWriteTheUnshardedComparison) {
+    const fs::path dir = fresh_dir("compare");
+    for (const int count : {1, 2, 3}) {
+        const auto paths = compare_parts(dir, count);
+        std::vector<std::string> shuffled(paths.rbegin(), paths.rend());
+        for (const char* json : {"", " --json"}) {
+            const std::string tag = std::to_string(count) + (*json ? "_json" : "");
+            const fs::path whole_dir = dir / ("whole" + tag);
+            const fs::path merged_dir = dir / ("merged" + tag);
+            const auto whole =
+                test::run_cli(kCompare + json + " --out " + whole_dir.string());
+            ASSERT_EQ(whole.status, 0) << whole.err;
+            const auto merged = test::run_cli(std::string("merge") + json + " --out " +
+                                              merged_dir.string() + joined(shuffled));
+            ASSERT_EQ(merged.status, 0) << merged.err;
+            EXPECT_EQ(merged.out, whole.out) << count << json;
+            for (const char* name : {"compare.json", "compare.csv", "compare.md",
+                                     "compare_curves.svg", "compare_arm.svg"}) {
+                ASSERT_TRUE(fs::exists(merged_dir / name)) << name;
+                EXPECT_EQ(test::read_file((merged_dir / name).string()),
+                          test::read_file((whole_dir / name).string()))
+                    << name;
+            }
+        }
+        const json part = json::parse(test::read_file(paths[0]));
+        EXPECT_EQ(part["format"], "deltaseek compare part");
+        EXPECT_EQ(part["seeds"], json({5, 6, 7}));
+        EXPECT_EQ(part["ties"], 2);
+    }
+}
+
+TEST(CliCompareShard, MoreShardsThanSeedsIsOneLine) {
+    const auto result = test::run_cli(kCompare + " --shard 1/4");
+    EXPECT_EQ(result.status, 2);
+    EXPECT_EQ(result.err,
+              "--shard: N must be at most the number of seeds (3), got '1/4'\n");
+    const auto bad = test::run_cli(kCompare + " --shard 4/3");
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_EQ(bad.err, "--shard: must be K/N with 1 <= K <= N <= 1000000, got '4/3'\n");
+}
+
+TEST(CliCompareShard, MergeRefusesMismatchedParts) {
+    const fs::path dir = fresh_dir("compare_refuse");
+    const auto paths = compare_parts(dir, 3);
+    const std::string other = (dir / "budget.json").string();
+    ASSERT_EQ(
+        test::run_cli(kCompare + " --density 0.3 --shard 2/3 --out " + other).status, 0);
+    const std::string out = (dir / "out").string();
+    const auto differ = test::run_cli("merge --out " + out + " " + paths[0] + " " +
+                                      other + " " + paths[2]);
+    EXPECT_EQ(differ.status, 2);
+    EXPECT_EQ(differ.err,
+              other + ": content hash differs from " + paths[0] +
+                  "'s: a run of other inputs; differing: option density (0.3 vs "
+                  "0.2)\n");
+    EXPECT_FALSE(fs::exists(out));
+    const auto missing =
+        test::run_cli("merge --out " + out + " " + paths[2] + " " + paths[0]);
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_EQ(missing.err, "deltaseek merge: part 2 of 3 is missing\n");
+    EXPECT_FALSE(fs::exists(out));
+
+    // A sweep part among compare parts, and the other way round.
+    const std::string sweep = (dir / "sweep.json").string();
+    ASSERT_EQ(test::run_cli(kSweep + " --shard 2/3 --out " + sweep).status, 0);
+    const auto mixed = test::run_cli("merge " + paths[0] + " " + sweep + " " + paths[2]);
+    EXPECT_EQ(mixed.status, 2);
+    EXPECT_EQ(mixed.err, sweep +
+                             ": not a compare part (no \"format\": \"deltaseek compare "
+                             "part\"; write one with deltaseek compare --shard K/N)\n");
+    const auto other_way = test::run_cli("merge " + sweep + " " + paths[1]);
+    EXPECT_EQ(other_way.status, 2);
+    EXPECT_EQ(other_way.err, paths[1] +
+                                 ": not a sweep part (no \"format\": \"deltaseek sweep "
+                                 "part\"; write one with deltaseek sweep --shard K/N)\n");
+
+    // Seeds that do not follow: part 2 edited to hold part 3's seed.
+    json doc = json::parse(test::read_file(paths[1]));
+    doc["result"]["seeds"] = json::array({7});
+    const std::string edited = (dir / "seeds.json").string();
+    write(edited, doc.dump(2));
+    const auto seeds = test::run_cli("merge " + paths[0] + " " + edited + " " + paths[2]);
+    EXPECT_EQ(seeds.status, 2);
+    EXPECT_EQ(seeds.err, edited + ": its seeds do not follow part 1 of the seeds of " +
+                             paths[0] + "\n");
 }
 
 }  // namespace

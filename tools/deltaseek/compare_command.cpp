@@ -8,6 +8,7 @@
 
 #include <deltaseek/atomic_file.h>
 #include <deltaseek/comparison.h>
+#include <deltaseek/comparison_part.h>
 #include <deltaseek/comparison_report.h>
 #include <deltaseek/deltaseek.h>
 
@@ -37,6 +38,7 @@ struct CompareOptions {
     int threads = 0;
     std::string out;
     bool json = false;
+    std::string shard;
 };
 
 // "5..9", "5,7,9" or "5": the seeds in order. Throws InputError for an empty range.
@@ -84,7 +86,79 @@ std::vector<std::string> split_list(const std::string& text) {
     return items;
 }
 
+std::string joined(const std::vector<int>& seeds) {
+    std::string text;
+    for (const int seed : seeds) text += (text.empty() ? "" : ",") + std::to_string(seed);
+    return text;
+}
+
+// What changes the comparison's runs: the scene's and robot's files, hashed, and every
+// option but --threads, --out, --json and --shard (docs/compare.md).
+Provenance compare_provenance(const CompareOptions& options, const SceneBundle& bundle,
+                              const Robot& robot, const ComparisonOptions& compare) {
+    Provenance provenance = provenance_of("compare", bundle, robot);
+    provenance.add_option("source", std::string(!options.manifest.empty()    ? "manifest"
+                                                : !options.scene_dir.empty() ? "scene"
+                                                                             : "storey"));
+    if (!options.storey_seed.empty())
+        provenance.add_option("storey_seed", options.storey_seed);
+    const std::vector<int> seeds =
+        compare.sample_scenarios ? compare.seeds : std::vector<int>{bundle.scenario.seed};
+    provenance.add_option("seeds", joined(seeds));
+    provenance.add_option("density", options.density);
+    provenance.add_option("unexpected_rate", options.unexpected_rate);
+    provenance.add_option("budget", options.budget);
+    provenance.add_option("spacing", options.spacing);
+    provenance.add_option("far", options.far);
+    provenance.add_option("sensors", options.sensors);
+    provenance.add_option("arm", options.arm);
+    provenance.add_option("distance", options.distance);
+    if (options.start.empty()) {
+        provenance.add_option("start", std::string("westmost"));
+    } else {
+        provenance.add_option("start", options.start);
+    }
+    provenance.add_option("planners", options.planners);
+    provenance.add_option("tie_break", options.tie_break);
+    provenance.add_option("tie_seeds", std::int64_t{options.tie_seeds});
+    return provenance;
+}
+
+// --shard K/N: the runs of share K of the seeds, as a part file at --out FILE (or
+// stdout) for `deltaseek merge`.
+void run_shard(const CompareOptions& options, const SceneBundle& bundle,
+               const Robot& robot, ComparisonOptions compare) {
+    const Share share = shard_named(options.shard);
+    ComparisonPartFile part;
+    part.share = share;
+    part.provenance = compare_provenance(options, bundle, robot, compare);
+    part.content_hash = comparison_content_hash(part.provenance, share.count);
+    part.deltaseek_version = build_info().version;
+    part.deltaseek_commit = build_info().commit;
+    part.seeds =
+        compare.sample_scenarios ? compare.seeds : std::vector<int>{bundle.scenario.seed};
+    if (static_cast<std::size_t>(share.count) > part.seeds.size()) {
+        throw InputError("--shard", "N must be at most the number of seeds (" +
+                                        std::to_string(part.seeds.size()) + "), got '" +
+                                        options.shard + "'");
+    }
+    part.ties = compare.tie_break == TieBreak::kRandom ? compare.tie_seeds : 0;
+    const BaseRange range =
+        range_of_share(static_cast<std::int64_t>(part.seeds.size()), share);
+    compare.seeds.assign(part.seeds.begin() + range.first,
+                         part.seeds.begin() + range.end);
+    part.result = run_comparison(bundle, robot, compare);
+    part.result.summary.clear();
+    const std::string text = comparison_part_json(part);
+    if (options.out.empty()) {
+        std::cout << text;
+    } else {
+        write_file_atomically(options.out, text);
+    }
+}
+
 void run(const CompareOptions& options) {
+    if (!options.shard.empty()) shard_named(options.shard);  // before any loading
     const int sources = (options.manifest.empty() ? 0 : 1) +
                         (options.scene_dir.empty() ? 0 : 1) +
                         (options.storey_seed.empty() ? 0 : 1);
@@ -146,6 +220,10 @@ void run(const CompareOptions& options) {
     compare.tie_seeds = options.tie_seeds;
     compare.threads = thread_count(options.threads);
 
+    if (!options.shard.empty()) {
+        run_shard(options, bundle, robot, std::move(compare));
+        return;
+    }
     const ComparisonResult result = run_comparison(bundle, robot, compare);
     const std::string json = comparison_json(result);
     const std::string table = comparison_table(result);
@@ -236,6 +314,11 @@ void setup(CLI::App& app) {
         "per distance model) and compare_arm.svg (with --arm both) into this folder, "
         "atomically");
     command->add_flag("--json", options->json, "Print the JSON instead of the table");
+    command->add_option(
+        "--shard", options->shard,
+        "Run only share K of N of the seeds and write its exact part file "
+        "(JSON) to --out FILE or stdout, for `deltaseek merge` "
+        "(docs/compare.md)");
     command->callback([options] { run(*options); });
 }
 

@@ -1,8 +1,13 @@
-// deltaseek merge: the parts of a sharded sweep (`deltaseek sweep --shard K/N`) back
-// into exactly what the unsharded sweep prints (docs/sweep.md, "Shards and merge").
+// deltaseek merge: the parts of a sharded sweep (`deltaseek sweep --shard K/N`) or
+// comparison (`deltaseek compare --shard K/N`) back into exactly what the unsharded run
+// prints (docs/sweep.md and docs/compare.md, "Shards and merge").
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <deltaseek/comparison_part.h>
+#include <deltaseek/comparison_report.h>
 
 #include "command_registry.h"
 #include "sweep_run.h"
@@ -15,26 +20,59 @@ struct MergeOptions {
     SceneOptions output;  // json, out and quiet only
 };
 
-void run(const MergeOptions& options) {
+void merge_sweep(const MergeOptions& options, const std::vector<std::string>& texts) {
     std::vector<SweepPartFile> parts;
-    parts.reserve(options.parts.size());
-    for (const std::string& path : options.parts) parts.push_back(read_sweep_part(path));
+    for (std::size_t i = 0; i < texts.size(); ++i)
+        parts.push_back(parse_sweep_part(options.parts[i], texts[i]));
     const MergedSweep merged = merge_sweep_parts(options.parts, parts);
     emit(options.output, sweep_document(options.output.json, merged.provenance,
                                         merged.parts, merged.changes, merged.seconds));
+}
+
+// As `deltaseek compare` writes: the JSON or table on stdout, and with --out DIR its
+// files.
+void merge_comparison(const MergeOptions& options,
+                      const std::vector<std::string>& texts) {
+    std::vector<ComparisonPartFile> parts;
+    for (std::size_t i = 0; i < texts.size(); ++i)
+        parts.push_back(parse_comparison_part(options.parts[i], texts[i]));
+    const ComparisonResult result = merge_comparison_parts(options.parts, parts);
+    const std::string text =
+        options.output.json ? comparison_json(result) : comparison_table(result);
+    if (!options.output.out.empty()) {
+        std::string dir = options.output.out;
+        while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
+        write_folder_atomically(dir, comparison_files(result));
+    }
+    std::cout << text;
+}
+
+void run(const MergeOptions& options) {
+    std::vector<std::string> texts;
+    for (const std::string& path : options.parts) texts.push_back(read_text_file(path));
+    // The kind of the first part decides; a part of the other kind is "not a ... part".
+    if (part_format_of(options.parts[0], texts[0]) == kComparisonPartFormat) {
+        merge_comparison(options, texts);
+    } else {
+        merge_sweep(options, texts);
+    }
 }
 
 void setup(CLI::App& app) {
     auto options = std::make_shared<MergeOptions>();
     CLI::App* command = app.add_subcommand(
         "merge",
-        "Merge the part files of `deltaseek sweep --shard K/N` (K = 1..N, in any order) "
-        "into what the unsharded sweep prints; refuses parts of other inputs, a missing "
-        "or duplicated part, and ranges that overlap or leave a gap.");
+        "Merge the part files of `deltaseek sweep --shard K/N` or `deltaseek compare "
+        "--shard K/N` (K = 1..N, in any order) into what the unsharded run prints; "
+        "refuses parts of other inputs, a missing or duplicated part, and ranges that "
+        "overlap or leave a gap.");
     command->add_option("parts", options->parts, "The part files, one per shard")
         ->required();
-    command->add_flag("--json", options->output.json, "Print the sweep's JSON");
-    add_out_file_option(*command, options->output.out);
+    command->add_flag("--json", options->output.json, "Print the JSON");
+    command->add_option("--out", options->output.out,
+                        "Sweep parts: write the output to FILE instead of stdout, "
+                        "atomically. Compare parts: write compare's files into this "
+                        "folder, as compare --out does");
     add_quiet_option(*command, options->output.quiet);
     command->callback([options] { run(*options); });
 }

@@ -1,10 +1,13 @@
 #include "option_checks.h"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
+
+#include <deltaseek/error.h>
 
 namespace deltaseek::cli {
 namespace {
@@ -81,6 +84,26 @@ CLI::Validator whole_in_range(long long lo, long long hi) {
             return {};
         },
         range);
+}
+
+Share shard_named(const std::string& text) {
+    const auto fail = [&text]() -> Share {
+        throw InputError("--shard",
+                         "must be K/N with 1 <= K <= N <= " + std::to_string(kMaxShards) +
+                             ", got '" + text + "'");
+    };
+    const std::size_t slash = text.find('/');
+    if (slash == std::string::npos) return fail();
+    const auto whole = [&](std::size_t begin, std::size_t end, int& value) {
+        const char* first = text.data() + begin;
+        const char* last = text.data() + end;
+        const auto [ptr, error] = std::from_chars(first, last, value);
+        return first != last && error == std::errc() && ptr == last;
+    };
+    int k = 0, n = 0;
+    if (!whole(0, slash, k) || !whole(slash + 1, text.size(), n)) return fail();
+    if (n < 1 || n > kMaxShards || k < 1 || k > n) return fail();
+    return {k - 1, n};
 }
 
 }  // namespace deltaseek::cli

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include <deltaseek/tiled_sweep.h>
 #include <CLI/CLI.hpp>
 
 namespace deltaseek::cli {
@@ -21,6 +22,11 @@ CLI::Validator finite_in_range(double lo, double hi);
 CLI::Validator positive_in_range(double min, double max);
 // A whole number in [lo, hi].
 CLI::Validator whole_in_range(long long lo, long long hi);
+
+// --shard K/N (sweep, compare): 1 <= K <= N <= kMaxShards, as the Share of index K - 1;
+// InputError "--shard: must be K/N with 1 <= K <= N <= 1000000, got '5/4'" otherwise.
+inline constexpr int kMaxShards = 1000000;
+Share shard_named(const std::string& text);
 
 // `value` with up to 6 significant digits: 0.01, 1000, 1e+06.
 std::string readable_number(double value);

@@ -1,37 +1,13 @@
 // deltaseek sweep: the exhaustive capability of each embodiment, |Q_e| per change.
 // With --shard K/N, the exact part of share K of N, for `deltaseek merge`.
-#include <charconv>
 #include <memory>
-#include <optional>
 
 #include "command_registry.h"
+#include "option_checks.h"
 #include "sweep_run.h"
 
 namespace deltaseek::cli {
 namespace {
-
-constexpr int kMaxShards = 1000000;
-
-// "K/N" with 1 <= K <= N <= kMaxShards, as the Share of index K - 1.
-Share shard_named(const std::string& text) {
-    const auto fail = [&text]() -> Share {
-        throw InputError("--shard",
-                         "must be K/N with 1 <= K <= N <= " + std::to_string(kMaxShards) +
-                             ", got '" + text + "'");
-    };
-    const std::size_t slash = text.find('/');
-    if (slash == std::string::npos) return fail();
-    const auto whole = [&](std::size_t begin, std::size_t end, int& value) {
-        const char* first = text.data() + begin;
-        const char* last = text.data() + end;
-        const auto [ptr, error] = std::from_chars(first, last, value);
-        return first != last && error == std::errc() && ptr == last;
-    };
-    int k = 0, n = 0;
-    if (!whole(0, slash, k) || !whole(slash + 1, text.size(), n)) return fail();
-    if (n < 1 || n > kMaxShards || k < 1 || k > n) return fail();
-    return {k - 1, n};
-}
 
 void run(const SweepOptions& options, const std::string& shard) {
     if (shard.empty()) {

@@ -131,6 +131,12 @@ std::vector<int> tie_order(int n, int seed);
 ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
                                 const ComparisonOptions& options);
 
+// Fills result.summary from result.runs and result.tie_runs (`ties` random tie orders
+// per run, 0 with TieBreak::kIndex), as run_comparison does: how the merge of a
+// sharded comparison (one share of the seeds per shard) summarises the runs of all
+// seeds. Throws std::invalid_argument when the run counts do not fit the seeds.
+void summarize_comparison(ComparisonResult& result, int ties);
+
 // Output: the §11 table (markdown), the JSON of docs/compare.md and a CSV of runs.
 std::string comparison_table(const ComparisonResult& result);
 std::string comparison_json(const ComparisonResult& result);

@@ -57,6 +57,8 @@ std::string sweep_part_json(const SweepPartFile& part);
 // "PATH: ..." for a file that is not a sweep part, of another version, or whose fields
 // are missing, of the wrong type or inconsistent (counts, ranges, hash).
 SweepPartFile read_sweep_part(const std::string& path);
+// The bytes of a part file; InputError "PATH: cannot open for reading" otherwise.
+std::string read_text_file(const std::string& path);
 SweepPartFile parse_sweep_part(const std::string& path, const std::string& text);
 
 // The "format" of a JSON part file, "" when it has none (InputError when it is not

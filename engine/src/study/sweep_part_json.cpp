@@ -9,16 +9,13 @@
 
 #include "deltaseek/error.h"
 #include "deltaseek/sweep_parts.h"
+#include "study/part_json.h"
 
 namespace deltaseek {
 
 using json = nlohmann::ordered_json;
 
 namespace {
-
-json option_json(const OptionValue& value) {
-    return std::visit([](const auto& v) { return json(v); }, value);
-}
 
 json stats_json(const VisibilityStats& stats) {
     return {{"candidate_samples", stats.candidate_samples},
@@ -27,98 +24,7 @@ json stats_json(const VisibilityStats& stats) {
             {"rejected_targets", stats.rejected_targets}};
 }
 
-// Reads fields of one part file, naming the file and the field in every error.
-class PartReader {
-  public:
-    explicit PartReader(std::string path) : path_(std::move(path)) {}
-
-    [[noreturn]] void fail(const std::string& message) const {
-        throw InputError(path_, message);
-    }
-
-    const json& field(const json& object, const char* key,
-                      const std::string& where) const {
-        if (!object.is_object()) fail(where_of(where) + "must be an object");
-        const auto found = object.find(key);
-        if (found == object.end()) fail("'" + where + key + "' is missing");
-        return *found;
-    }
-
-    std::string text(const json& object, const char* key,
-                     const std::string& where) const {
-        const json& value = field(object, key, where);
-        if (!value.is_string()) fail("'" + where + key + "' must be a string");
-        return value.get<std::string>();
-    }
-
-    std::int64_t whole(const json& value, const std::string& name) const {
-        if (value.is_number_unsigned() &&
-            value.get<std::uint64_t>() >
-                static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
-            fail("'" + name + "' is out of range");
-        }
-        if (!value.is_number_integer() || value.get<std::int64_t>() < 0) {
-            fail("'" + name + "' must be a whole number >= 0");
-        }
-        return value.get<std::int64_t>();
-    }
-
-    std::int64_t whole(const json& object, const char* key,
-                       const std::string& where) const {
-        return whole(field(object, key, where), where + key);
-    }
-
-    const json& array(const json& object, const char* key,
-                      const std::string& where) const {
-        const json& value = field(object, key, where);
-        if (!value.is_array()) fail("'" + where + key + "' must be an array");
-        return value;
-    }
-
-  private:
-    static std::string where_of(const std::string& where) {
-        return where.empty() ? std::string("the file ") : "'" + where + "' ";
-    }
-    std::string path_;
-};
-
-OptionValue option_of(const PartReader& reader, const json& value,
-                      const std::string& name) {
-    if (value.is_boolean()) return value.get<bool>();
-    if (value.is_number_integer()) return reader.whole(value, name);
-    if (value.is_number_float()) return value.get<double>();
-    if (value.is_string()) return value.get<std::string>();
-    if (value.is_array()) {
-        std::vector<double> numbers;
-        for (const json& x : value) {
-            if (!x.is_number()) reader.fail("'" + name + "' must hold numbers");
-            numbers.push_back(x.get<double>());
-        }
-        return numbers;
-    }
-    reader.fail("'" + name + "' must be a boolean, number, string or list of numbers");
-}
-
-Provenance provenance_of(const PartReader& reader, const json& doc) {
-    const json& node = reader.field(doc, "provenance", "");
-    Provenance provenance;
-    provenance.command = reader.text(node, "command", "provenance.");
-    const json& files = reader.array(node, "files", "provenance.");
-    for (std::size_t i = 0; i < files.size(); ++i) {
-        const std::string where = "provenance.files[" + std::to_string(i) + "].";
-        provenance.inputs.push_back({reader.text(files[i], "role", where),
-                                     reader.text(files[i], "path", where),
-                                     reader.text(files[i], "sha256", where)});
-    }
-    const json& options = reader.field(node, "options", "provenance.");
-    if (!options.is_object()) reader.fail("'provenance.options' must be an object");
-    for (const auto& [name, value] : options.items())
-        provenance.add_option(name,
-                              option_of(reader, value, "provenance.options." + name));
-    return provenance;
-}
-
-SweepPart sweep_part_of(const PartReader& reader, const json& node,
+SweepPart sweep_part_of(const part_json::PartReader& reader, const json& node,
                         const std::string& where, std::size_t changes,
                         std::int64_t& base_poses) {
     SweepPart part;
@@ -172,51 +78,12 @@ SweepPart sweep_part_of(const PartReader& reader, const json& node,
     return part;
 }
 
-// The line and column (1-based) of byte `byte` (1-based, nlohmann's count) of `text`.
-std::pair<int, int> line_and_column(const std::string& text, std::size_t byte) {
-    int line = 1, column = 1;
-    const std::size_t end = std::min(text.size(), byte == 0 ? 0 : byte - 1);
-    for (std::size_t i = 0; i < end; ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-    return {line, column};
-}
-
-json parse_json(const std::string& path, const std::string& text) {
-    try {
-        return json::parse(text);
-    } catch (const json::parse_error& e) {
-        // nlohmann's what() reads "[json.exception.parse_error.101] parse error at line
-        // L, column C: DETAIL": keep DETAIL, and say where as FILE:LINE.
-        std::string detail = e.what();
-        const std::size_t colon = detail.find(": ", detail.find("parse error"));
-        if (colon != std::string::npos) detail = detail.substr(colon + 2);
-        const auto [line, column] = line_and_column(text, e.byte);
-        const bool at_end = e.byte >= text.size();
-        throw InputError(path, line,
-                         std::string(at_end ? "truncated" : "malformed") +
-                             " JSON at column " + std::to_string(column) + ": " + detail);
-    }
-}
-
 }  // namespace
 
 std::string sweep_content_hash(const Provenance& provenance, const std::string& backend,
                                int shard_count) {
-    std::string text = std::string(kSweepPartFormat) + " " +
-                       std::to_string(kSweepPartVersion) + "\n" + "shards " +
-                       std::to_string(shard_count) + "\n" + "backend " + backend + "\n" +
-                       "command " + provenance.command + "\n";
-    for (const InputFile& file : provenance.inputs)
-        text += "file " + file.role + " " + file.sha256 + "\n";
-    for (const auto& [name, value] : provenance.options)
-        text += "option " + name + " " + option_json(value).dump() + "\n";
-    return sha256_of(text);
+    return part_json::content_hash(kSweepPartFormat, kSweepPartVersion, provenance,
+                                   backend, shard_count);
 }
 
 std::string sweep_part_json(const SweepPartFile& part) {
@@ -228,16 +95,7 @@ std::string sweep_part_json(const SweepPartFile& part) {
     doc["deltaseek"] = {{"version", part.deltaseek_version},
                         {"commit", part.deltaseek_commit}};
     doc["backend"] = part.backend;
-    json files = json::array();
-    for (const InputFile& file : part.provenance.inputs)
-        files.push_back(
-            {{"role", file.role}, {"path", file.path}, {"sha256", file.sha256}});
-    json options = json::object();
-    for (const auto& [name, value] : part.provenance.options)
-        options[name] = option_json(value);
-    doc["provenance"] = {{"command", part.provenance.command},
-                         {"files", std::move(files)},
-                         {"options", std::move(options)}};
+    doc["provenance"] = part_json::provenance_json(part.provenance);
     json changes = json::array();
     for (const ChangeLabel& c : part.changes)
         changes.push_back(
@@ -264,15 +122,15 @@ std::string sweep_part_json(const SweepPartFile& part) {
 }
 
 std::string part_format_of(const std::string& path, const std::string& text) {
-    const json doc = parse_json(path, text);
+    const json doc = part_json::parse(path, text);
     if (!doc.is_object()) return "";
     const auto format = doc.find("format");
     return format != doc.end() && format->is_string() ? format->get<std::string>() : "";
 }
 
 SweepPartFile parse_sweep_part(const std::string& path, const std::string& text) {
-    const json doc = parse_json(path, text);
-    const PartReader reader(path);
+    const json doc = part_json::parse(path, text);
+    const part_json::PartReader reader(path);
     const auto format = doc.is_object() ? doc.find("format") : doc.end();
     if (format == doc.end() || *format != kSweepPartFormat) {
         reader.fail(std::string("not a sweep part (no \"format\": \"") +
@@ -299,7 +157,7 @@ SweepPartFile parse_sweep_part(const std::string& path, const std::string& text)
     part.deltaseek_version = reader.text(build, "version", "deltaseek.");
     part.deltaseek_commit = reader.text(build, "commit", "deltaseek.");
     part.backend = reader.text(doc, "backend", "");
-    part.provenance = provenance_of(reader, doc);
+    part.provenance = part_json::read_provenance(reader, doc);
     const json& changes = reader.array(doc, "changes", "");
     for (std::size_t i = 0; i < changes.size(); ++i) {
         const std::string where = "changes[" + std::to_string(i) + "].";
@@ -326,13 +184,10 @@ SweepPartFile parse_sweep_part(const std::string& path, const std::string& text)
     return part;
 }
 
+std::string read_text_file(const std::string& path) { return part_json::read_text(path); }
+
 SweepPartFile read_sweep_part(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "cannot open for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw InputError(path, "read error");
-    return parse_sweep_part(path, text.str());
+    return parse_sweep_part(path, part_json::read_text(path));
 }
 
 }  // namespace deltaseek
