@@ -3,7 +3,8 @@
 
 Usage: validate_json_outputs.py DELTASEEK_BINARY SCHEMA_DIR [WORK_DIR]
 
-Runs poses, envelope, sweep (both sensors and one, two --shard parts and their merge), paths, study (stdout and
+Runs poses, envelope, sweep (both sensors and one, two --shard parts and their merge), paths, compare
+(and two --shard parts and their merge), study (stdout and
 study.json of --out) and replay (a trajectory written here; stdout and replay.json of
 --out DIR) on the shipped scene, and checks each document against its
 schema, header included. Exits 1 on the first document that does not validate,
@@ -108,6 +109,17 @@ def main():
             part_paths.append(str(part_path))
         check(store, "sweep.schema.json", run(binary, ["merge", "--json", *part_paths]),
               "deltaseek merge --json part-1.json part-2.json")
+        compare_args = ["compare", "--storey-seed", "1", "--seeds", "5,6", "--spacing", "3",
+                        "--budget", "20", "--tie-break", "random", "--tie-seeds", "2"]
+        compare_parts = []
+        for k in (1, 2):
+            part = run(binary, [*compare_args, "--shard", f"{k}/2"])
+            check(store, "compare-part.schema.json", part, f"deltaseek compare --shard {k}/2")
+            part_path = pathlib.Path(work) / f"compare-{k}.json"
+            part_path.write_text(json.dumps(part))
+            compare_parts.append(str(part_path))
+        check(store, "compare.schema.json", run(binary, ["merge", "--json", *compare_parts]),
+              "deltaseek merge --json compare-1.json compare-2.json")
         # A generated storey: unreachable pairs, a study with no changes.
         storey = pathlib.Path(work) / "storey"
         subprocess.run([binary, "generate", "storey", "--seed", "1", "--out", str(storey)],
