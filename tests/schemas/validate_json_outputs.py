@@ -3,8 +3,8 @@
 
 Usage: validate_json_outputs.py DELTASEEK_BINARY SCHEMA_DIR [WORK_DIR]
 
-Runs poses, envelope, sweep (both sensors and one, two --shard parts and their merge), paths, compare
-(and two --shard parts and their merge), study (stdout and
+Runs poses, envelope, sweep (both sensors and one; two --shard parts and their
+merge), paths, compare (two --shard parts and their merge too), study (stdout and
 study.json of --out) and replay (a trajectory written here; stdout and replay.json of
 --out DIR) on the shipped scene, and checks each document against its
 schema, header included. Exits 1 on the first document that does not validate,
