@@ -1,5 +1,6 @@
 #include "study/part_json.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -16,7 +17,8 @@ namespace {
 OptionValue option_of(const PartReader& reader, const json& value,
                       const std::string& name) {
     if (value.is_boolean()) return value.get<bool>();
-    if (value.is_number_integer()) return reader.whole(value, name);
+    if (value.is_number_unsigned()) return reader.whole(value, name);  // fits int64
+    if (value.is_number_integer()) return value.get<std::int64_t>();
     if (value.is_number_float()) return value.get<double>();
     if (value.is_string()) return value.get<std::string>();
     if (value.is_array()) {

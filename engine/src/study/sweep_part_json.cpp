@@ -1,11 +1,5 @@
 // The sweep part file: writing it, reading it back exactly, and its content hash.
-#include <algorithm>
-#include <fstream>
 #include <limits>
-#include <sstream>
-#include <variant>
-
-#include <nlohmann/json.hpp>
 
 #include "deltaseek/error.h"
 #include "deltaseek/sweep_parts.h"
@@ -13,7 +7,7 @@
 
 namespace deltaseek {
 
-using json = nlohmann::ordered_json;
+using part_json::json;
 
 namespace {
 
