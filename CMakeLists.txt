@@ -16,6 +16,7 @@ option(DELTASEEK_BUILD_BENCH "Build the Google Benchmark programs" ${PROJECT_IS_
 option(DELTASEEK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(DELTASEEK_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; tools/scripts/run_fuzz.sh)" OFF)
 option(DELTASEEK_PYTHON "Build the Python module when pybind11 is found (docs/python.md)" ON)
+option(DELTASEEK_MPI "Build deltaseek-mpi when an MPI implementation is found (docs/sweep.md)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(embree 3 REQUIRED)
@@ -134,10 +135,18 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/engine/src/scene/scene_bundle_
   "DELTASEEK_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\";DELTASEEK_LIB_TO_DATA=\"${deltaseek_lib_to_data}\"")
 target_link_libraries(deltaseek_engine PRIVATE ${CMAKE_DL_LIBS})
 
+# The commands, compiled once for deltaseek and deltaseek-mpi. An object library, not a
+# static one: each command registers itself from a static initialiser, which a static
+# library's linker would drop.
 file(GLOB deltaseek_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/deltaseek/*.cpp)
-add_executable(deltaseek_cli ${deltaseek_cli_sources})
+list(REMOVE_ITEM deltaseek_cli_sources ${PROJECT_SOURCE_DIR}/tools/deltaseek/main.cpp)
+add_library(deltaseek_cli_commands OBJECT ${deltaseek_cli_sources})
+target_include_directories(deltaseek_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/tools/deltaseek)
+target_link_libraries(deltaseek_cli_commands
+  PUBLIC deltaseek CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+add_executable(deltaseek_cli ${PROJECT_SOURCE_DIR}/tools/deltaseek/main.cpp)
 set_target_properties(deltaseek_cli PROPERTIES OUTPUT_NAME deltaseek)
-target_link_libraries(deltaseek_cli PRIVATE deltaseek CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(deltaseek_cli PRIVATE deltaseek_cli_commands)
 
 # Install: the libraries, the public headers, the CLI, the shipped scenes and the CMake
 # package (find_package(deltaseek 0.2); docs/library.md).
@@ -148,6 +157,34 @@ install(TARGETS deltaseek_kernels deltaseek_engine deltaseek_study EXPORT deltas
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 set_target_properties(deltaseek_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS deltaseek_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# deltaseek-mpi (tools/deltaseek-mpi, docs/sweep.md "Across machines with MPI"): the
+# sweep split over MPI ranks, when an MPI implementation with its C++ compiler wrapper
+# is found. Only this executable links MPI. Not in the sanitizer builds: OpenMPI's
+# start-up leaks are reported by LeakSanitizer. deltaseek_mpi_off says why not, for the
+# message and tests/CMakeLists.txt.
+set(deltaseek_mpi_off "")
+if(NOT DELTASEEK_MPI)
+  set(deltaseek_mpi_off "DELTASEEK_MPI=OFF")
+elseif(DELTASEEK_SANITIZE OR DELTASEEK_FUZZ)
+  set(deltaseek_mpi_off "sanitizer build")
+else()
+  set(MPI_CXX_SKIP_MPICXX ON)  # the C API only, not the deprecated C++ bindings
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    file(GLOB deltaseek_mpi_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/deltaseek-mpi/*.cpp)
+    add_executable(deltaseek_mpi ${deltaseek_mpi_sources})
+    set_target_properties(deltaseek_mpi PROPERTIES OUTPUT_NAME deltaseek-mpi
+      INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+    target_link_libraries(deltaseek_mpi PRIVATE deltaseek_cli_commands MPI::MPI_CXX)
+    install(TARGETS deltaseek_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  else()
+    set(deltaseek_mpi_off "no MPI found; apt-get install libopenmpi-dev openmpi-bin")
+  endif()
+endif()
+if(deltaseek_mpi_off)
+  message(STATUS "deltaseek: MPI support off (${deltaseek_mpi_off})")
+endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/deltaseek
   ${PROJECT_SOURCE_DIR}/kernels/include/deltaseek ${deltaseek_generated}/include/deltaseek
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")

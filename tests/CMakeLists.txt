@@ -111,3 +111,33 @@ if(NOT DELTASEEK_SANITIZE AND NOT DELTASEEK_FUZZ)
     set_tests_properties(Python.pytest PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endif()
+
+# deltaseek-mpi sweep over 2 and 3 ranks on this host prints what deltaseek sweep prints,
+# and refuses bad input on every rank (tests/cli/mpi_sweep_check.cmake). Only when the
+# build has deltaseek-mpi (the top-level CMakeLists.txt says why not). OpenMPI's mpirun
+# needs --oversubscribe for more ranks than cores and --allow-run-as-root under root CI;
+# -q leaves stderr to the ranks.
+if(TARGET deltaseek_mpi)
+  set(deltaseek_mpi_flags ${MPIEXEC_PREFLAGS})
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE deltaseek_mpiexec_version
+    ERROR_QUIET)
+  if(deltaseek_mpiexec_version MATCHES "Open MPI|OpenRTE")
+    list(APPEND deltaseek_mpi_flags -q --oversubscribe --allow-run-as-root)
+  endif()
+  string(JOIN " " deltaseek_mpi_flags ${deltaseek_mpi_flags})  # one argument, split again by the script
+  set(deltaseek_mpi_check
+    ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} "-DMPIFLAGS=${deltaseek_mpi_flags}"
+    -DCLI=$<TARGET_FILE:deltaseek_cli> -DMPI_CLI=$<TARGET_FILE:deltaseek_mpi>)
+  foreach(ranks 2 3)
+    add_test(NAME Mpi.Sweep${ranks}RanksPrintsWhatSweepPrints
+      COMMAND ${deltaseek_mpi_check} -DMODE=match -DRANKS=${ranks}
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep_${ranks}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_sweep_check.cmake)
+    set_tests_properties(Mpi.Sweep${ranks}RanksPrintsWhatSweepPrints PROPERTIES TIMEOUT 600)
+  endforeach()
+  add_test(NAME Mpi.SweepBadInputExitsTwoOnEveryRank
+    COMMAND ${deltaseek_mpi_check} -DMODE=errors
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep_errors
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_sweep_check.cmake)
+  set_tests_properties(Mpi.SweepBadInputExitsTwoOnEveryRank PROPERTIES TIMEOUT 600)
+endif()

@@ -1,0 +1,117 @@
+# deltaseek-mpi against deltaseek (docs/sweep.md, "Across machines with MPI"). Run by ctest:
+#   cmake -DMPIEXEC=... "-DMPIFLAGS=-q --oversubscribe" -DCLI=deltaseek -DMPI_CLI=deltaseek-mpi
+#         -DWORK_DIR=... -DMODE=match -DRANKS=2 -P mpi_sweep_check.cmake
+# MODE match: `mpirun -np RANKS deltaseek-mpi sweep` prints the same JSON (but for
+# "seconds") and the same table (but for the time) as `deltaseek sweep`, on stdout and
+# with --out. MODE errors: bad input exits 2 on every rank with the one line on stderr,
+# also when only one rank meets it, and writes nothing. Every run has a time limit, so a
+# hang fails instead of blocking.
+separate_arguments(MPIFLAGS UNIX_COMMAND "${MPIFLAGS}")
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+# A few thousand poses of each embodiment on Hall B: 7,464 chassis and 37,320 wrist.
+set(sweep sweep --sensor both --spacing 0.25 --yaws 8 --threads 1 --quiet)
+
+# Runs a command; sets out, err and status in the caller.
+function(run)
+  execute_process(COMMAND ${ARGN} OUTPUT_VARIABLE output ERROR_VARIABLE error
+    RESULT_VARIABLE result TIMEOUT 120)
+  set(out "${output}" PARENT_SCOPE)
+  set(err "${error}" PARENT_SCOPE)
+  set(status "${result}" PARENT_SCOPE)
+endfunction()
+
+function(mpi ranks)
+  run(${MPIEXEC} ${MPIFLAGS} -np ${ranks} ${MPI_CLI} ${ARGN})
+  set(out "${out}" PARENT_SCOPE)
+  set(err "${err}" PARENT_SCOPE)
+  set(status "${status}" PARENT_SCOPE)
+endfunction()
+
+function(expect_ok what)
+  if(NOT status EQUAL 0 OR NOT err STREQUAL "")
+    message(FATAL_ERROR "${what}: exit ${status}, stderr:\n${err}")
+  endif()
+endfunction()
+
+# The document without its timing: JSON's "seconds" line, the table's "in N ms".
+function(untimed text variable)
+  string(REGEX REPLACE "\n *\"seconds\": [^\n]*" "" text "${text}")
+  string(REGEX REPLACE "occlusion rays in [0-9.]+ ms" "occlusion rays in (time)" text "${text}")
+  set(${variable} "${text}" PARENT_SCOPE)
+endfunction()
+
+function(expect_same what expected actual)
+  untimed("${expected}" expected)
+  untimed("${actual}" actual)
+  if(NOT expected STREQUAL actual)
+    file(WRITE ${WORK_DIR}/expected.txt "${expected}")
+    file(WRITE ${WORK_DIR}/actual.txt "${actual}")
+    message(FATAL_ERROR "${what} differs: diff ${WORK_DIR}/expected.txt ${WORK_DIR}/actual.txt")
+  endif()
+endfunction()
+
+# Exit 2, stdout empty, stderr exactly `line`.
+function(expect_refused what line)
+  if(NOT status EQUAL 2 OR NOT out STREQUAL "" OR NOT err STREQUAL "${line}\n")
+    message(FATAL_ERROR "${what}: want exit 2 and the line '${line}', got exit ${status}, "
+                        "stdout '${out}', stderr '${err}'")
+  endif()
+endfunction()
+
+if(MODE STREQUAL "match")
+  foreach(format json table)
+    set(flags)
+    if(format STREQUAL "json")
+      set(flags --json)
+    endif()
+    run(${CLI} ${sweep} ${flags})
+    expect_ok("deltaseek sweep (${format})")
+    set(single "${out}")
+    if(NOT single MATCHES "chassis" OR NOT single MATCHES "wrist")
+      message(FATAL_ERROR "deltaseek sweep (${format}) printed no sweep of both sensors:\n${single}")
+    endif()
+    mpi(${RANKS} ${sweep} ${flags})
+    expect_ok("deltaseek-mpi sweep -np ${RANKS} (${format})")
+    expect_same("deltaseek-mpi sweep -np ${RANKS} (${format}) on stdout" "${single}" "${out}")
+    mpi(${RANKS} ${sweep} ${flags} --out ${WORK_DIR}/out.${format})
+    expect_ok("deltaseek-mpi sweep -np ${RANKS} --out (${format})")
+    if(NOT out STREQUAL "")
+      message(FATAL_ERROR "deltaseek-mpi sweep --out printed to stdout:\n${out}")
+    endif()
+    file(READ ${WORK_DIR}/out.${format} written)
+    expect_same("deltaseek-mpi sweep -np ${RANKS} --out (${format})" "${single}" "${written}")
+  endforeach()
+  message(STATUS "deltaseek-mpi sweep over ${RANKS} ranks prints what deltaseek sweep prints")
+elseif(MODE STREQUAL "errors")
+  set(missing ${WORK_DIR}/missing.yaml)
+  set(result ${WORK_DIR}/result.json)
+  mpi(2 ${sweep} --manifest ${missing} --out ${result})
+  expect_refused("a missing --manifest" "--manifest: File does not exist: ${missing}")
+
+  # Only rank 1 meets the bad input (MPMD: each rank its own command line); rank 0
+  # sweeps, then prints rank 1's line, and neither writes --out.
+  run(${MPIEXEC} ${MPIFLAGS} -np 1 ${MPI_CLI} ${sweep} --out ${result} :
+      -np 1 ${MPI_CLI} ${sweep} --manifest ${missing})
+  expect_refused("a missing --manifest on rank 1 only" "--manifest: File does not exist: ${missing}")
+
+  mpi(2 ${sweep} --matrix ${WORK_DIR}/matrix.csv)
+  expect_refused("--matrix" "--matrix: deltaseek-mpi does not write the matrix (its rows would all have to reach rank 0); use deltaseek sweep --matrix")
+  if(EXISTS ${WORK_DIR}/matrix.csv)
+    message(FATAL_ERROR "the refused --matrix was written")
+  endif()
+
+  mpi(2 study)
+  expect_refused("another command" "deltaseek-mpi runs sweep; use deltaseek for study")
+
+  mpi(2 ${sweep} --out ${WORK_DIR}/no-such-folder/result.json)
+  expect_refused("--out into a missing folder"
+    "${WORK_DIR}/no-such-folder/result.json: cannot write: folder '${WORK_DIR}/no-such-folder' does not exist")
+
+  if(EXISTS ${result})
+    message(FATAL_ERROR "a failed run wrote --out ${result}")
+  endif()
+  message(STATUS "deltaseek-mpi refuses bad input on every rank with one line, exit 2")
+else()
+  message(FATAL_ERROR "MODE must be match or errors, got '${MODE}'")
+endif()

@@ -1,0 +1,97 @@
+#include "cli_main.h"
+
+#include <exception>
+#include <iostream>
+#include <sstream>
+
+#include <deltaseek/deltaseek.h>
+
+#include "command_registry.h"
+
+namespace deltaseek::cli {
+namespace {
+
+// A command-line error as one line that says where: "--ifc: is required" for an
+// option, "deltaseek: The following argument was not expected: 1" for the rest.
+std::string command_line_error(const std::string& program, const CLI::App* app,
+                               const CLI::Error& error) {
+    std::string text = one_line(error.what());
+    if (text.rfind("--", 0) == 0) {
+        const std::size_t space = text.find(' ');
+        if (space != std::string::npos && text[space - 1] != ':') text.insert(space, ":");
+        return text;
+    }
+    const std::string name = app == nullptr || app->get_parent() == nullptr
+                                 ? program
+                                 : program + " " + app->get_name();
+    return name + ": " + text;
+}
+
+const char* const kDescription =
+    "deltaseek: which sensor poses of a mobile manipulator can see each change in a "
+    "building, and what it costs to drive there.\n"
+    "Without scene arguments every command uses the shipped Hall B scene and the "
+    "Husky A300 + UR5e robot.";
+
+}  // namespace
+
+// Every message the user sees is one line: line breaks inside become "; ".
+std::string one_line(const std::string& message) {
+    std::string line;
+    bool gap = false;
+    for (const char c : message) {
+        if (c == '\n' || c == '\r') {
+            gap = !line.empty();
+            continue;
+        }
+        if (gap) line += "; ";
+        gap = false;
+        line += c;
+    }
+    return line;
+}
+
+CliResult run_commands(int argc, char** argv, const CliProgram& program) {
+    CLI::App app{program.description};
+    app.require_subcommand(1);
+    std::string version = version_text();
+    version.pop_back();  // CLI11 ends the line itself
+    app.set_version_flag("--version", version,
+                         "Print the version, the git commit and the library versions");
+    // One line per error, without CLI11's "Run with --help for more information.";
+    // set before the commands are added, which copy it.
+    const std::string name = program.name;
+    app.failure_message([name](const CLI::App* command, const CLI::Error& e) {
+        return command_line_error(name, command, e);
+    });
+    program.add_commands(app);
+    std::ostringstream discarded;
+    std::ostream& out = program.prints_help ? std::cout : discarded;
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return {app.exit(e, out), ""};
+    } catch (const CLI::CallForAllHelp& e) {
+        return {app.exit(e, out), ""};
+    } catch (const CLI::CallForVersion& e) {
+        return {app.exit(e, out), ""};
+    } catch (const CLI::ParseError& e) {
+        std::ostringstream error;
+        app.exit(e, out, error);
+        return {2, error.str()};
+    } catch (const InputError& e) {
+        return {2, one_line(e.what())};
+    } catch (const std::exception& e) {
+        return {1, program.name + ": error: " + one_line(e.what())};
+    }
+    return {0, ""};
+}
+
+int run_cli(int argc, char** argv) {
+    const CliResult result = run_commands(
+        argc, argv, {"deltaseek", kDescription, add_registered_commands, true});
+    if (!result.error.empty()) std::cerr << result.error << "\n";
+    return result.exit_code;
+}
+
+}  // namespace deltaseek::cli
