@@ -3,7 +3,7 @@
 #         -DWORK_DIR=... -DMODE=match -DRANKS=2 -P mpi_sweep_check.cmake
 # MODE match: `mpirun -np RANKS deltaseek-mpi sweep` prints the same JSON (but for
 # "seconds") and the same table (but for the time) as `deltaseek sweep`, on stdout and
-# with --out. MODE errors: bad input exits 2 on every rank with the one line on stderr,
+# with --out, and writes the same --matrix CSV. MODE errors: bad input exits 2 on every rank with the one line on stderr,
 # also when only one rank meets it, and writes nothing. Every run has a time limit, so a
 # hang fails instead of blocking.
 separate_arguments(MPIFLAGS UNIX_COMMAND "${MPIFLAGS}")
@@ -82,6 +82,22 @@ if(MODE STREQUAL "match")
     file(READ ${WORK_DIR}/out.${format} written)
     expect_same("deltaseek-mpi sweep -np ${RANKS} --out (${format})" "${single}" "${written}")
   endforeach()
+  # --matrix: the same CSV, byte for byte, and no rank's rows file left beside it.
+  file(MAKE_DIRECTORY ${WORK_DIR}/matrix)
+  run(${CLI} ${sweep} --matrix ${WORK_DIR}/matrix/single.csv)
+  expect_ok("deltaseek sweep --matrix")
+  mpi(${RANKS} ${sweep} --matrix ${WORK_DIR}/matrix/mpi.csv)
+  expect_ok("deltaseek-mpi sweep -np ${RANKS} --matrix")
+  file(SHA256 ${WORK_DIR}/matrix/single.csv single_hash)
+  file(SHA256 ${WORK_DIR}/matrix/mpi.csv mpi_hash)
+  if(NOT single_hash STREQUAL mpi_hash)
+    message(FATAL_ERROR "deltaseek-mpi sweep -np ${RANKS} --matrix differs: "
+                        "cmp ${WORK_DIR}/matrix/single.csv ${WORK_DIR}/matrix/mpi.csv")
+  endif()
+  file(GLOB left ${WORK_DIR}/matrix/.*)
+  if(left)
+    message(FATAL_ERROR "deltaseek-mpi sweep --matrix left ${left}")
+  endif()
   message(STATUS "deltaseek-mpi sweep over ${RANKS} ranks prints what deltaseek sweep prints")
 elseif(MODE STREQUAL "errors")
   set(missing ${WORK_DIR}/missing.yaml)
@@ -95,18 +111,29 @@ elseif(MODE STREQUAL "errors")
       -np 1 ${MPI_CLI} ${sweep} --manifest ${missing})
   expect_refused("a missing --manifest on rank 1 only" "--manifest: File does not exist: ${missing}")
 
-  mpi(2 ${sweep} --matrix ${WORK_DIR}/matrix.csv)
-  expect_refused("--matrix" "--matrix: deltaseek-mpi does not write the matrix (its rows would all have to reach rank 0); use deltaseek sweep --matrix")
-  if(EXISTS ${WORK_DIR}/matrix.csv)
-    message(FATAL_ERROR "the refused --matrix was written")
+  set(no_folder ${WORK_DIR}/no-such-folder)
+  mpi(2 ${sweep} --matrix ${no_folder}/matrix.csv)
+  expect_refused("--matrix into a missing folder"
+    "${no_folder}/matrix.csv: cannot write: folder '${no_folder}' does not exist")
+
+  # Ranks started with different options: a fault, not a hang.
+  run(${MPIEXEC} ${MPIFLAGS} -np 1 ${MPI_CLI} ${sweep} --matrix ${WORK_DIR}/matrix.csv :
+      -np 1 ${MPI_CLI} ${sweep})
+  if(NOT status EQUAL 1 OR NOT err STREQUAL
+     "deltaseek-mpi: error: the ranks were not started with the same sweep options\n")
+    message(FATAL_ERROR "ranks with different options: exit ${status}, stderr '${err}'")
+  endif()
+  file(GLOB left ${WORK_DIR}/matrix.csv ${WORK_DIR}/.matrix.csv*)
+  if(left)
+    message(FATAL_ERROR "a failed run left ${left}")
   endif()
 
   mpi(2 study)
   expect_refused("another command" "deltaseek-mpi runs sweep; use deltaseek for study")
 
-  mpi(2 ${sweep} --out ${WORK_DIR}/no-such-folder/result.json)
+  mpi(2 ${sweep} --out ${no_folder}/result.json)
   expect_refused("--out into a missing folder"
-    "${WORK_DIR}/no-such-folder/result.json: cannot write: folder '${WORK_DIR}/no-such-folder' does not exist")
+    "${no_folder}/result.json: cannot write: folder '${no_folder}' does not exist")
 
   if(EXISTS ${result})
     message(FATAL_ERROR "a failed run wrote --out ${result}")

@@ -15,10 +15,12 @@
 #include <string>
 #include <vector>
 
+#include <deltaseek/atomic_file.h>
 #include <deltaseek/deltaseek.h>
 
 #include "cli_main.h"
 #include "command_registry.h"
+#include "matrix_gather.h"
 #include "part_codec.h"
 #include "sweep_run.h"
 
@@ -32,10 +34,13 @@ struct Rank {
     int count = 1;
 };
 
-// What this rank's sweep left for the reduction: its options and outcome.
+// What this rank's sweep left for the reduction: its options and outcome, and with
+// --matrix its rows file and, on rank 0, the writer of FILE.
 struct LocalSweep {
     SweepOptions options;
     std::optional<SweepOutcome> outcome;
+    std::unique_ptr<AtomicFileWriter> matrix;
+    std::unique_ptr<RankRows> rows;
 };
 
 void add_mpi_sweep(CLI::App& app, const Rank& rank,
@@ -48,12 +53,24 @@ void add_mpi_sweep(CLI::App& app, const Rank& rank,
     command->callback([rank, local] {
         SweepOptions options = local->options;
         if (!options.matrix.empty()) {
-            throw InputError("--matrix",
-                             "deltaseek-mpi does not write the matrix (its rows would "
-                             "all have to reach rank 0); use deltaseek sweep --matrix");
+            // Every rank checks FILE's folder before tracing (the same one line as
+            // deltaseek sweep); rank 0 keeps the writer for the gathered matrix.
+            auto matrix = std::make_unique<AtomicFileWriter>(options.matrix);
+            if (rank.index == 0) local->matrix = std::move(matrix);
+            local->rows =
+                std::make_unique<RankRows>(rank_rows_path(options.matrix, rank.index));
+            options.matrix = local->rows->path();
         }
         if (rank.index != 0) options.scene.quiet = true;  // progress from rank 0 only
         local->outcome = sweep_share(options, Share{rank.index, rank.count});
+        if (local->rows) {
+            std::vector<std::int64_t> rows;
+            for (const SweepPart& part : local->outcome->parts)
+                rows.push_back(part.poses);
+            local->rows->describe(
+                visibility_matrix_header(local->outcome->inputs.scene.scenario).size(),
+                std::move(rows));
+        }
     });
 }
 
@@ -132,27 +149,47 @@ std::vector<SweepPart> merged_parts(
     return merged;
 }
 
-// Rank 0 prints the document of the merged parts; the slowest rank's sweep time is the
-// time it reports. Returns the exit code (and prints the line) of a failure.
+// Rank 0 writes --matrix and prints the document of the merged parts; the slowest
+// rank's sweep time is the time it reports. Every rank returns rank 0's exit code; rank
+// 0 prints the line of a failure.
 int reduce_and_print(const Rank& rank, const LocalSweep& local) {
     const SweepOutcome& outcome = *local.outcome;
     double slowest = outcome.seconds;
     MPI_Reduce(&outcome.seconds, &slowest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
     const std::vector<std::vector<std::int64_t>> by_rank =
         gather_parts(rank, outcome.parts);
-    if (rank.index != 0) return 0;
-    try {
-        const std::vector<SweepPart> parts = merged_parts(by_rank);
-        emit(local.options.scene, sweep_document(local.options, outcome.provenance, parts,
-                                                 outcome.inputs.scene.scenario, slowest));
-    } catch (const InputError& e) {
-        std::cerr << one_line(e.what()) << "\n";
-        return 2;
-    } catch (const std::exception& e) {
-        std::cerr << kProgram << ": error: " << one_line(e.what()) << "\n";
-        return 1;
+    int status = 0;
+    std::string error;
+    std::vector<SweepPart> parts;
+    if (rank.index == 0) {
+        try {
+            parts = merged_parts(by_rank);
+        } catch (const std::exception& e) {
+            status = 1;
+            error = std::string(kProgram) + ": error: " + e.what();
+        }
     }
-    return 0;
+    MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    if (status == 0 && local.rows) {
+        status =
+            gather_matrix(rank.index, rank.count, *local.rows, local.matrix.get(), error);
+    }
+    if (rank.index == 0 && status == 0) {
+        try {
+            emit(local.options.scene,
+                 sweep_document(local.options, outcome.provenance, parts,
+                                outcome.inputs.scene.scenario, slowest));
+        } catch (const InputError& e) {
+            status = 2;
+            error = e.what();
+        } catch (const std::exception& e) {
+            status = 1;
+            error = std::string(kProgram) + ": error: " + e.what();
+        }
+    }
+    if (rank.index == 0 && !error.empty()) std::cerr << one_line(error) << "\n";
+    MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    return status;
 }
 
 int run(int argc, char** argv, const Rank& rank) {
@@ -170,13 +207,19 @@ int run(int argc, char** argv, const Rank& rank) {
         result = run_commands(argc, argv, program);
     }
 
-    // The worst exit code of any rank, and whether each rank has a sweep to send (not
-    // after --help or --version); mixed would be a fault of ours.
-    int agreed[3] = {result.exit_code, local->outcome ? 1 : 0, local->outcome ? 0 : 1};
-    MPI_Allreduce(MPI_IN_PLACE, agreed, 3, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    if (agreed[0] == 0 && agreed[1] == 1 && agreed[2] == 1) {
+    // The worst exit code of any rank, whether each rank has a sweep to send (not after
+    // --help or --version) and rows of --matrix: mixed (ranks started with different
+    // command lines) would leave rank 0 waiting for what never comes.
+    const int swept = local->outcome ? 1 : 0;
+    const int rows = local->rows ? 1 : 0;
+    int agreed[5] = {result.exit_code, swept, 1 - swept, rows, 1 - rows};
+    MPI_Allreduce(MPI_IN_PLACE, agreed, 5, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    const bool mixed =
+        (agreed[1] == 1 && agreed[2] == 1) || (agreed[3] == 1 && agreed[4] == 1);
+    if (agreed[0] == 0 && mixed) {
         result = {1,
-                  std::string(kProgram) + ": error: some ranks swept and some did not"};
+                  std::string(kProgram) +
+                      ": error: the ranks were not started with the same sweep options"};
         agreed[0] = 1;
     }
     if (agreed[0] != 0) {
@@ -186,9 +229,7 @@ int run(int argc, char** argv, const Rank& rank) {
     }
     if (agreed[1] == 0) return 0;
 
-    int status = reduce_and_print(rank, *local);
-    MPI_Bcast(&status, 1, MPI_INT, 0, MPI_COMM_WORLD);
-    return status;
+    return reduce_and_print(rank, *local);
 }
 
 }  // namespace
