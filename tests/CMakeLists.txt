@@ -112,8 +112,9 @@ if(NOT DELTASEEK_SANITIZE AND NOT DELTASEEK_FUZZ)
   endif()
 endif()
 
-# deltaseek-mpi sweep over 2 and 3 ranks on this host prints what deltaseek sweep prints,
-# and refuses bad input on every rank (tests/cli/mpi_sweep_check.cmake). Only when the
+# deltaseek-mpi sweep and compare over 2 and 3 ranks on this host print what deltaseek
+# sweep and compare print, and bad input is refused on every rank
+# (tests/cli/mpi_sweep_check.cmake). Only when the
 # build has deltaseek-mpi (the top-level CMakeLists.txt says why not). OpenMPI's mpirun
 # needs --oversubscribe for more ranks than cores and --allow-run-as-root under root CI;
 # -q leaves stderr to the ranks.
@@ -127,13 +128,19 @@ if(TARGET deltaseek_mpi)
   string(JOIN " " deltaseek_mpi_flags ${deltaseek_mpi_flags})  # one argument, split again by the script
   set(deltaseek_mpi_check
     ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} "-DMPIFLAGS=${deltaseek_mpi_flags}"
-    -DCLI=$<TARGET_FILE:deltaseek_cli> -DMPI_CLI=$<TARGET_FILE:deltaseek_mpi>)
+    -DCLI=$<TARGET_FILE:deltaseek_cli> -DMPI_CLI=$<TARGET_FILE:deltaseek_mpi>
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR})
   foreach(ranks 2 3)
     add_test(NAME Mpi.Sweep${ranks}RanksPrintsWhatSweepPrints
       COMMAND ${deltaseek_mpi_check} -DMODE=match -DRANKS=${ranks}
               -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep_${ranks}
               -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_sweep_check.cmake)
     set_tests_properties(Mpi.Sweep${ranks}RanksPrintsWhatSweepPrints PROPERTIES TIMEOUT 600)
+    add_test(NAME Mpi.Compare${ranks}RanksPrintsWhatComparePrints
+      COMMAND ${deltaseek_mpi_check} -DMODE=compare -DRANKS=${ranks}
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_compare_${ranks}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_sweep_check.cmake)
+    set_tests_properties(Mpi.Compare${ranks}RanksPrintsWhatComparePrints PROPERTIES TIMEOUT 600)
   endforeach()
   add_test(NAME Mpi.SweepBadInputExitsTwoOnEveryRank
     COMMAND ${deltaseek_mpi_check} -DMODE=errors

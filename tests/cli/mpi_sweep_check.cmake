@@ -1,9 +1,10 @@
 # deltaseek-mpi against deltaseek (docs/sweep.md, "Across machines with MPI"). Run by ctest:
 #   cmake -DMPIEXEC=... "-DMPIFLAGS=-q --oversubscribe" -DCLI=deltaseek -DMPI_CLI=deltaseek-mpi
-#         -DWORK_DIR=... -DMODE=match -DRANKS=2 -P mpi_sweep_check.cmake
+#         -DSOURCE_DIR=... -DWORK_DIR=... -DMODE=match -DRANKS=2 -P mpi_sweep_check.cmake
 # MODE match: `mpirun -np RANKS deltaseek-mpi sweep` prints the same JSON (but for
 # "seconds") and the same table (but for the time) as `deltaseek sweep`, on stdout and
-# with --out, and writes the same --matrix CSV. MODE errors: bad input exits 2 on every rank with the one line on stderr,
+# with --out, and writes the same --matrix CSV. MODE compare: `deltaseek-mpi compare`,
+# its seeds split over RANKS ranks, prints and writes what `deltaseek compare` does. MODE errors: bad input exits 2 on every rank with the one line on stderr,
 # also when only one rank meets it, and writes nothing. Every run has a time limit, so a
 # hang fails instead of blocking.
 separate_arguments(MPIFLAGS UNIX_COMMAND "${MPIFLAGS}")
@@ -120,7 +121,7 @@ elseif(MODE STREQUAL "errors")
   run(${MPIEXEC} ${MPIFLAGS} -np 1 ${MPI_CLI} ${sweep} --matrix ${WORK_DIR}/matrix.csv :
       -np 1 ${MPI_CLI} ${sweep})
   if(NOT status EQUAL 1 OR NOT err STREQUAL
-     "deltaseek-mpi: error: the ranks were not started with the same sweep options\n")
+     "deltaseek-mpi: error: the ranks were not started with the same options\n")
     message(FATAL_ERROR "ranks with different options: exit ${status}, stderr '${err}'")
   endif()
   file(GLOB left ${WORK_DIR}/matrix.csv ${WORK_DIR}/.matrix.csv*)
@@ -129,7 +130,7 @@ elseif(MODE STREQUAL "errors")
   endif()
 
   mpi(2 study)
-  expect_refused("another command" "deltaseek-mpi runs sweep; use deltaseek for study")
+  expect_refused("another command" "deltaseek-mpi runs sweep and compare; use deltaseek for study")
 
   mpi(2 ${sweep} --out ${no_folder}/result.json)
   expect_refused("--out into a missing folder"
@@ -139,6 +140,66 @@ elseif(MODE STREQUAL "errors")
     message(FATAL_ERROR "a failed run wrote --out ${result}")
   endif()
   message(STATUS "deltaseek-mpi refuses bad input on every rank with one line, exit 2")
+elseif(MODE STREQUAL "compare")
+  # deltaseek-mpi compare over RANKS ranks, the seeds split: the same table, JSON and
+  # --out folder as deltaseek compare, with random tie orders too; and the one-scenario
+  # form (--manifest, --scenario), which rank 0 runs alone.
+  set(storey compare --storey-seed 1 --seeds 5..9 --budget 20 --spacing 3 --threads 1)
+  foreach(form "--sensors;wrist;--arm;both;--distance;both"
+               "--sensors;both;--tie-break;random;--tie-seeds;3")
+    foreach(format json table)
+      set(flags ${form})
+      if(format STREQUAL "json")
+        list(APPEND flags --json)
+      endif()
+      run(${CLI} ${storey} ${flags} --out ${WORK_DIR}/single)
+      expect_ok("deltaseek compare ${flags}")
+      set(single "${out}")
+      if(NOT single MATCHES "deviation-seeking")
+        message(FATAL_ERROR "deltaseek compare ${flags} printed no runs:\n${single}")
+      endif()
+      mpi(${RANKS} ${storey} ${flags} --out ${WORK_DIR}/mpi)
+      expect_ok("deltaseek-mpi compare -np ${RANKS} ${flags}")
+      if(NOT out STREQUAL single)
+        file(WRITE ${WORK_DIR}/expected.txt "${single}")
+        file(WRITE ${WORK_DIR}/actual.txt "${out}")
+        message(FATAL_ERROR "deltaseek-mpi compare -np ${RANKS} ${flags} differs: "
+                            "diff ${WORK_DIR}/expected.txt ${WORK_DIR}/actual.txt")
+      endif()
+      file(GLOB written RELATIVE ${WORK_DIR}/single ${WORK_DIR}/single/*)
+      file(GLOB written_mpi RELATIVE ${WORK_DIR}/mpi ${WORK_DIR}/mpi/*)
+      if(NOT written STREQUAL written_mpi OR NOT written)
+        message(FATAL_ERROR "--out folders differ: '${written}' against '${written_mpi}'")
+      endif()
+      foreach(name ${written})
+        file(SHA256 ${WORK_DIR}/single/${name} single_hash)
+        file(SHA256 ${WORK_DIR}/mpi/${name} mpi_hash)
+        if(NOT single_hash STREQUAL mpi_hash)
+          message(FATAL_ERROR "--out ${name} differs: diff ${WORK_DIR}/single/${name} ${WORK_DIR}/mpi/${name}")
+        endif()
+      endforeach()
+    endforeach()
+  endforeach()
+  set(hall_b ${SOURCE_DIR}/scenes/hall_b)
+  set(one compare --manifest ${hall_b}/nominal.yaml --scenario ${hall_b}/changes.yaml
+      --budget 20 --spacing 3 --threads 1 --json)
+  run(${CLI} ${one})
+  expect_ok("deltaseek compare --manifest")
+  set(single "${out}")
+  mpi(${RANKS} ${one})
+  expect_ok("deltaseek-mpi compare --manifest")
+  if(NOT out STREQUAL single OR NOT single MATCHES "deviation-seeking")
+    message(FATAL_ERROR "deltaseek-mpi compare -np ${RANKS} --manifest differs")
+  endif()
+
+  # Bad input: every rank with seeds meets it; ranks without seeds (here 2 seeds) agree.
+  mpi(${RANKS} compare --storey-seed 1 --seeds 5..6 --planners bogus --out ${WORK_DIR}/bad)
+  expect_refused("compare --planners bogus"
+    "--planners: unknown 'bogus' (known: deviation-seeking, coverage, frontier, goal-directed)")
+  if(EXISTS ${WORK_DIR}/bad)
+    message(FATAL_ERROR "a refused compare wrote --out ${WORK_DIR}/bad")
+  endif()
+  message(STATUS "deltaseek-mpi compare over ${RANKS} ranks prints what deltaseek compare prints")
 else()
-  message(FATAL_ERROR "MODE must be match or errors, got '${MODE}'")
+  message(FATAL_ERROR "MODE must be match, errors or compare, got '${MODE}'")
 endif()

@@ -90,6 +90,51 @@ TEST(Compare, SameJsonAtOneAndTwoThreads) {
     }
 }
 
+// The runs of two seed subsets, put together block by block in seed order, summarise
+// to exactly the comparison over all seeds (what deltaseek-mpi compare relies on), with
+// random tie orders too; run counts that do not fit are refused.
+TEST(Compare, SummaryOfSeedSubsetsEqualsTheWholeRun) {
+    const SceneBundle bundle = storey_bundle();
+    const Robot robot = load_robot(default_robot_path());
+    ComparisonOptions options = small_options();
+    options.camera = robot.camera;
+    options.camera.far = 5.0;
+    options.seeds = {5, 6, 7};
+    options.tie_break = TieBreak::kRandom;
+    options.tie_seeds = 2;
+    options.threads = 2;
+    const ComparisonResult whole = run_comparison(bundle, robot, options);
+    options.seeds = {5};
+    const ComparisonResult first = run_comparison(bundle, robot, options);
+    options.seeds = {6, 7};
+    const ComparisonResult rest = run_comparison(bundle, robot, options);
+
+    ComparisonResult merged = first;
+    merged.seeds = {5, 6, 7};
+    merged.runs.clear();
+    merged.tie_runs.clear();
+    const std::size_t blocks = first.runs.size();
+    ASSERT_EQ(blocks, 2u * 2u * 4u);  // arms x distances x planners
+    for (std::size_t b = 0; b < blocks; ++b) {
+        merged.runs.push_back(first.runs[b]);
+        merged.runs.insert(merged.runs.end(), rest.runs.begin() + 2 * b,
+                           rest.runs.begin() + 2 * b + 2);
+        merged.tie_runs.insert(merged.tie_runs.end(), first.tie_runs.begin() + 2 * b,
+                               first.tie_runs.begin() + 2 * b + 2);
+        merged.tie_runs.insert(merged.tie_runs.end(), rest.tie_runs.begin() + 4 * b,
+                               rest.tie_runs.begin() + 4 * b + 4);
+    }
+    merged.summary = summarise_comparison(merged, 2);
+    EXPECT_EQ(comparison_json(merged), comparison_json(whole));
+    EXPECT_EQ(comparison_csv(merged), comparison_csv(whole));
+    EXPECT_NE(comparison_json(first),
+              comparison_json(whole));  // one seed alone is not it
+
+    merged.tie_runs.pop_back();
+    EXPECT_THROW(summarise_comparison(merged, 2), std::invalid_argument);
+    EXPECT_THROW(summarise_comparison(whole, 3), std::invalid_argument);
+}
+
 TEST(Compare, SmallRunMatchesGoldenTable) {
     const std::string golden =
         test::read_file(test::source_dir() + "/tests/compare/small_storey_table.md");

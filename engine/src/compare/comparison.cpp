@@ -7,6 +7,8 @@
 #include <memory>
 #include <mutex>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "deltaseek/drivable_distance.h"
@@ -380,48 +382,63 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
     for (std::thread& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
 
-    // Runs and summaries, in task order (index order only in runs[]).
-    const int per_setting = static_cast<int>(scenes.size()) * (ties + 1);
-    for (std::size_t first = 0; first < tasks.size(); first += per_setting) {
+    // The runs in task order (index order only in runs[]), then their summaries.
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+        (tasks[i].tie == 0 ? result.runs : result.tie_runs).push_back(std::move(runs[i]));
+    }
+    result.summary = summarise_comparison(result, ties);
+    return result;
+}
+
+std::vector<ComparisonSummary> summarise_comparison(const ComparisonResult& result,
+                                                    int ties) {
+    const std::size_t seeds = result.seeds.size();
+    const std::size_t ties_per_run = static_cast<std::size_t>(std::max(ties, 0));
+    if (seeds == 0 || result.runs.size() % seeds != 0 ||
+        result.tie_runs.size() != result.runs.size() * ties_per_run) {
+        throw std::invalid_argument(
+            "summarise_comparison: " + std::to_string(result.runs.size()) + " runs and " +
+            std::to_string(result.tie_runs.size()) + " tie runs for " +
+            std::to_string(seeds) + " seeds and " + std::to_string(ties) + " tie seeds");
+    }
+    const std::vector<double> grid = linspace(result.budget, kCurvePoints);
+    std::vector<ComparisonSummary> summaries;
+    for (std::size_t first = 0; first < result.runs.size(); first += seeds) {
         ComparisonSummary summary;
-        const ComparisonRun& head = runs[first];
+        const ComparisonRun& head = result.runs[first];
         summary.planner = head.planner;
         summary.arm = head.arm;
         summary.distance = head.distance;
         summary.grid = grid;
         std::vector<double> finals;
-        std::vector<std::vector<double>> tie_finals(ties + 1);
-        for (int s = 0; s < static_cast<int>(scenes.size()); ++s) {
-            for (int t = 0; t <= ties; ++t) {
-                const ComparisonRun& run = runs[first + s * (ties + 1) + t];
-                tie_finals[t].push_back(run.final_rate);
-                if (t == 0) {
-                    result.runs.push_back(run);
-                    finals.push_back(run.final_rate);
-                } else {
-                    result.tie_runs.push_back(run);
-                }
+        std::vector<std::vector<double>> tie_finals(ties_per_run + 1);
+        for (std::size_t s = 0; s < seeds; ++s) {
+            finals.push_back(result.runs[first + s].final_rate);
+            for (std::size_t t = 1; t <= ties_per_run; ++t) {
+                tie_finals[t].push_back(
+                    result.tie_runs[(first + s) * ties_per_run + t - 1].final_rate);
             }
         }
         summary.final_mean = mean_of(finals);
         summary.final_sd = population_sd(finals);
         for (std::size_t g = 0; g < grid.size(); ++g) {
             std::vector<double> values;
-            for (int s = 0; s < static_cast<int>(scenes.size()); ++s)
-                values.push_back(runs[first + s * (ties + 1)].curve[g]);
+            for (std::size_t s = 0; s < seeds; ++s)
+                values.push_back(result.runs[first + s].curve[g]);
             summary.curve_mean.push_back(mean_of(values));
             summary.curve_sd.push_back(population_sd(values));
         }
-        if (ties > 0) {
+        if (ties_per_run > 0) {
             std::vector<double> means;
-            for (int t = 1; t <= ties; ++t) means.push_back(mean_of(tie_finals[t]));
+            for (std::size_t t = 1; t <= ties_per_run; ++t)
+                means.push_back(mean_of(tie_finals[t]));
             summary.tie_spread = TieSpread{*std::min_element(means.begin(), means.end()),
                                            median(means).value_or(0.0),
                                            *std::max_element(means.begin(), means.end())};
         }
-        result.summary.push_back(std::move(summary));
+        summaries.push_back(std::move(summary));
     }
-    return result;
+    return summaries;
 }
 
 }  // namespace deltaseek
