@@ -2,10 +2,13 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE deltaseek_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(deltaseek_tests ${deltaseek_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp)
+# deltaseek-mpi's part codec needs no MPI: tested in every build.
+add_executable(deltaseek_tests ${deltaseek_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp
+  ${PROJECT_SOURCE_DIR}/tools/deltaseek-mpi/part_codec.cpp)
 target_include_directories(deltaseek_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/engine/src ${PROJECT_SOURCE_DIR}/kernels
-  ${PROJECT_SOURCE_DIR}/tools/deltaseek)  # the CLI's header-only helpers (progress, text)
+  ${PROJECT_SOURCE_DIR}/tools/deltaseek  # the CLI's header-only helpers (progress, text)
+  ${PROJECT_SOURCE_DIR}/tools/deltaseek-mpi)
 target_link_libraries(deltaseek_tests PRIVATE deltaseek GTest::gtest_main OpenMP::OpenMP_CXX yaml-cpp embree
   nlohmann_json::nlohmann_json)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp PROPERTIES
