@@ -6,17 +6,11 @@
 // only on success gather the results.
 #include <mpi.h>
 
-#include <algorithm>
-#include <cstdint>
-#include <exception>
+#include <cstddef>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <string>
-#include <vector>
-
-#include <deltaseek/deltaseek.h>
 
 #include "cli_main.h"
 #include "command_registry.h"

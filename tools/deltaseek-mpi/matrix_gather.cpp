@@ -3,12 +3,12 @@
 #include <mpi.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <string>
 #include <string_view>
-#include <utility>
+#include <vector>
 
 namespace deltaseek::cli {
 namespace {
