@@ -124,15 +124,16 @@ TEST(Compare, SummaryOfSeedSubsetsEqualsTheWholeRun) {
         merged.tie_runs.insert(merged.tie_runs.end(), rest.tie_runs.begin() + 4 * b,
                                rest.tie_runs.begin() + 4 * b + 4);
     }
-    merged.summary = summarise_comparison(merged, 2);
+    summarize_comparison(merged, 2);
     EXPECT_EQ(comparison_json(merged), comparison_json(whole));
     EXPECT_EQ(comparison_csv(merged), comparison_csv(whole));
     EXPECT_NE(comparison_json(first),
               comparison_json(whole));  // one seed alone is not it
 
     merged.tie_runs.pop_back();
-    EXPECT_THROW(summarise_comparison(merged, 2), std::invalid_argument);
-    EXPECT_THROW(summarise_comparison(whole, 3), std::invalid_argument);
+    EXPECT_THROW(summarize_comparison(merged, 2), std::invalid_argument);
+    ComparisonResult other_ties = whole;
+    EXPECT_THROW(summarize_comparison(other_ties, 3), std::invalid_argument);
 }
 
 TEST(Compare, SmallRunMatchesGoldenTable) {

@@ -254,7 +254,7 @@ ComparisonResult merged_result(const LocalCompare& local,
                                    tie_runs.begin() + (b + 1) * seeds * ties);
         }
     }
-    result.summary = summarise_comparison(result, local.ties);
+    summarize_comparison(result, local.ties);
     return result;
 }
 

@@ -131,15 +131,11 @@ std::vector<int> tie_order(int n, int seed);
 ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
                                 const ComparisonOptions& options);
 
-// The summaries of result.runs and result.tie_runs, which hold every (arm, distance,
-// planner) block of result.seeds.size() runs in seed order, and after each run its
-// `ties` tie-order runs (tie seeds 1..ties): per block the mean and population SD over
-// seeds of the final rate and of the curve, and with ties > 0 the spread of the tie
-// orders' means. run_comparison's summary; the runs of seed subsets (MPI ranks) put
-// together in that order give the same summary, bit for bit. Throws
-// std::invalid_argument when the run counts do not fit.
-std::vector<ComparisonSummary> summarise_comparison(const ComparisonResult& result,
-                                                    int ties);
+// Fills result.summary from result.runs and result.tie_runs (`ties` random tie orders
+// per run, 0 with TieBreak::kIndex), as run_comparison does: how the merge of a
+// sharded comparison (one share of the seeds per shard) summarises the runs of all
+// seeds. Throws std::invalid_argument when the run counts do not fit the seeds.
+void summarize_comparison(ComparisonResult& result, int ties);
 
 // Output: the §11 table (markdown), the JSON of docs/compare.md and a CSV of runs.
 std::string comparison_table(const ComparisonResult& result);

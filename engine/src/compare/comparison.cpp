@@ -382,27 +382,31 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
     for (std::thread& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
 
-    // The runs in task order (index order only in runs[]), then their summaries.
-    for (std::size_t i = 0; i < tasks.size(); ++i) {
-        (tasks[i].tie == 0 ? result.runs : result.tie_runs).push_back(std::move(runs[i]));
+    // The runs in task order (index order only in runs[]), then what they summarise to.
+    const int per_setting = static_cast<int>(scenes.size()) * (ties + 1);
+    for (std::size_t first = 0; first < tasks.size(); first += per_setting) {
+        for (int s = 0; s < static_cast<int>(scenes.size()); ++s) {
+            for (int t = 0; t <= ties; ++t) {
+                const ComparisonRun& run = runs[first + s * (ties + 1) + t];
+                (t == 0 ? result.runs : result.tie_runs).push_back(run);
+            }
+        }
     }
-    result.summary = summarise_comparison(result, ties);
+    summarize_comparison(result, ties);
     return result;
 }
 
-std::vector<ComparisonSummary> summarise_comparison(const ComparisonResult& result,
-                                                    int ties) {
+void summarize_comparison(ComparisonResult& result, int ties) {
     const std::size_t seeds = result.seeds.size();
-    const std::size_t ties_per_run = static_cast<std::size_t>(std::max(ties, 0));
     if (seeds == 0 || result.runs.size() % seeds != 0 ||
-        result.tie_runs.size() != result.runs.size() * ties_per_run) {
+        result.tie_runs.size() != result.runs.size() * static_cast<std::size_t>(ties)) {
         throw std::invalid_argument(
-            "summarise_comparison: " + std::to_string(result.runs.size()) + " runs and " +
+            "summarize_comparison: " + std::to_string(result.runs.size()) + " runs and " +
             std::to_string(result.tie_runs.size()) + " tie runs for " +
             std::to_string(seeds) + " seeds and " + std::to_string(ties) + " tie seeds");
     }
     const std::vector<double> grid = linspace(result.budget, kCurvePoints);
-    std::vector<ComparisonSummary> summaries;
+    result.summary.clear();
     for (std::size_t first = 0; first < result.runs.size(); first += seeds) {
         ComparisonSummary summary;
         const ComparisonRun& head = result.runs[first];
@@ -411,12 +415,12 @@ std::vector<ComparisonSummary> summarise_comparison(const ComparisonResult& resu
         summary.distance = head.distance;
         summary.grid = grid;
         std::vector<double> finals;
-        std::vector<std::vector<double>> tie_finals(ties_per_run + 1);
+        std::vector<std::vector<double>> tie_finals(ties + 1);
         for (std::size_t s = 0; s < seeds; ++s) {
             finals.push_back(result.runs[first + s].final_rate);
-            for (std::size_t t = 1; t <= ties_per_run; ++t) {
+            for (int t = 1; t <= ties; ++t) {
                 tie_finals[t].push_back(
-                    result.tie_runs[(first + s) * ties_per_run + t - 1].final_rate);
+                    result.tie_runs[(first + s) * ties + (t - 1)].final_rate);
             }
         }
         summary.final_mean = mean_of(finals);
@@ -428,17 +432,15 @@ std::vector<ComparisonSummary> summarise_comparison(const ComparisonResult& resu
             summary.curve_mean.push_back(mean_of(values));
             summary.curve_sd.push_back(population_sd(values));
         }
-        if (ties_per_run > 0) {
+        if (ties > 0) {
             std::vector<double> means;
-            for (std::size_t t = 1; t <= ties_per_run; ++t)
-                means.push_back(mean_of(tie_finals[t]));
+            for (int t = 1; t <= ties; ++t) means.push_back(mean_of(tie_finals[t]));
             summary.tie_spread = TieSpread{*std::min_element(means.begin(), means.end()),
                                            median(means).value_or(0.0),
                                            *std::max_element(means.begin(), means.end())};
         }
-        summaries.push_back(std::move(summary));
+        result.summary.push_back(std::move(summary));
     }
-    return summaries;
 }
 
 }  // namespace deltaseek
