@@ -2,10 +2,13 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE deltaseek_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-add_executable(deltaseek_tests ${deltaseek_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp)
+# deltaseek-mpi's part codec needs no MPI: tested in every build.
+add_executable(deltaseek_tests ${deltaseek_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp
+  ${PROJECT_SOURCE_DIR}/tools/deltaseek-mpi/part_codec.cpp)
 target_include_directories(deltaseek_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/engine/src ${PROJECT_SOURCE_DIR}/kernels
-  ${PROJECT_SOURCE_DIR}/tools/deltaseek)  # the CLI's header-only helpers (progress, text)
+  ${PROJECT_SOURCE_DIR}/tools/deltaseek  # the CLI's header-only helpers (progress, text)
+  ${PROJECT_SOURCE_DIR}/tools/deltaseek-mpi)
 target_link_libraries(deltaseek_tests PRIVATE deltaseek GTest::gtest_main OpenMP::OpenMP_CXX yaml-cpp embree
   nlohmann_json::nlohmann_json)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_paths.cpp PROPERTIES
@@ -110,4 +113,41 @@ if(NOT DELTASEEK_SANITIZE AND NOT DELTASEEK_FUZZ)
     add_test(NAME Python.pytest COMMAND sh -c "echo 'skipped: ${deltaseek_python_skip}'; exit 77")
     set_tests_properties(Python.pytest PROPERTIES SKIP_RETURN_CODE 77)
   endif()
+endif()
+
+# deltaseek-mpi sweep and compare over 2 and 3 ranks on this host print what deltaseek
+# sweep and compare print, and bad input is refused on every rank
+# (tests/cli/mpi_sweep_check.cmake). Only when the
+# build has deltaseek-mpi (the top-level CMakeLists.txt says why not). OpenMPI's mpirun
+# needs --oversubscribe for more ranks than cores and --allow-run-as-root under root CI;
+# -q leaves stderr to the ranks.
+if(TARGET deltaseek_mpi)
+  set(deltaseek_mpi_flags ${MPIEXEC_PREFLAGS})
+  execute_process(COMMAND ${MPIEXEC_EXECUTABLE} --version OUTPUT_VARIABLE deltaseek_mpiexec_version
+    ERROR_QUIET)
+  if(deltaseek_mpiexec_version MATCHES "Open MPI|OpenRTE")
+    list(APPEND deltaseek_mpi_flags -q --oversubscribe --allow-run-as-root)
+  endif()
+  string(JOIN " " deltaseek_mpi_flags ${deltaseek_mpi_flags})  # one argument, split again by the script
+  set(deltaseek_mpi_check
+    ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} "-DMPIFLAGS=${deltaseek_mpi_flags}"
+    -DCLI=$<TARGET_FILE:deltaseek_cli> -DMPI_CLI=$<TARGET_FILE:deltaseek_mpi>
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR})
+  foreach(ranks 2 3)
+    add_test(NAME Mpi.Sweep${ranks}RanksPrintsWhatSweepPrints
+      COMMAND ${deltaseek_mpi_check} -DMODE=match -DRANKS=${ranks}
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep_${ranks}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_sweep_check.cmake)
+    set_tests_properties(Mpi.Sweep${ranks}RanksPrintsWhatSweepPrints PROPERTIES TIMEOUT 600)
+    add_test(NAME Mpi.Compare${ranks}RanksPrintsWhatComparePrints
+      COMMAND ${deltaseek_mpi_check} -DMODE=compare -DRANKS=${ranks}
+              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_compare_${ranks}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_sweep_check.cmake)
+    set_tests_properties(Mpi.Compare${ranks}RanksPrintsWhatComparePrints PROPERTIES TIMEOUT 600)
+  endforeach()
+  add_test(NAME Mpi.SweepBadInputExitsTwoOnEveryRank
+    COMMAND ${deltaseek_mpi_check} -DMODE=errors
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep_errors
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_sweep_check.cmake)
+  set_tests_properties(Mpi.SweepBadInputExitsTwoOnEveryRank PROPERTIES TIMEOUT 600)
 endif()
