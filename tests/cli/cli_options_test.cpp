@@ -95,8 +95,10 @@ TEST(CliOptions, WholeNumbersWithALeadingZeroAreDecimal) {
 TEST(CliOptions, ParserErrorsAreOneLine) {
     expect_rejected({
         {"poses --room 1 2 3", "--room: At least 4 required but received 3"},
-        {"poses --bogus", "deltaseek: The following argument was not expected: --bogus"},
-        {"sweep --yaws 1 1", "deltaseek: The following argument was not expected: 1"},
+        {"poses --bogus",
+         "deltaseek poses: The following argument was not expected: --bogus"},
+        {"sweep --yaws 1 1",
+         "deltaseek sweep: The following argument was not expected: 1"},
         {"sweep --sensor tail", "--sensor: tail not in {chassis,wrist,both}"},
     });
     const auto result = test::run_cli("");

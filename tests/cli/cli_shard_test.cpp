@@ -216,6 +216,13 @@ TEST(CliShard, BadShardValuesAreOneLine) {
     }
 }
 
+TEST(CliShard, MergeWithoutPartsNamesTheCommand) {
+    const auto result = test::run_cli("merge");
+    EXPECT_EQ(result.status, 2);
+    EXPECT_EQ(result.err, "deltaseek merge: parts is required\n");
+    EXPECT_EQ(result.out, "");
+}
+
 class CliMergeRefuses : public ::testing::Test {
   protected:
     static void SetUpTestSuite() {

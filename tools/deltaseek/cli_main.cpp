@@ -12,7 +12,7 @@ namespace deltaseek::cli {
 namespace {
 
 // A command-line error as one line that says where: "--ifc: is required" for an
-// option, "deltaseek: The following argument was not expected: 1" for the rest.
+// option, "deltaseek sweep: The following argument was not expected: 1" for the rest.
 std::string command_line_error(const std::string& program, const CLI::App* app,
                                const CLI::Error& error) {
     std::string text = one_line(error.what());
@@ -21,9 +21,18 @@ std::string command_line_error(const std::string& program, const CLI::App* app,
         if (space != std::string::npos && text[space - 1] != ':') text.insert(space, ":");
         return text;
     }
-    const std::string name = app == nullptr || app->get_parent() == nullptr
-                                 ? program
-                                 : program + " " + app->get_name();
+    // Name the command that was being parsed: CLI11 reports a missing positional of a
+    // subcommand on the top-level app.
+    std::string name = program;
+    if (app != nullptr && app->get_parent() != nullptr) {
+        name += " " + app->get_name();
+    } else if (app != nullptr) {
+        for (const CLI::App* command = app; command != nullptr;) {
+            const auto chosen = command->get_subcommands();
+            command = chosen.empty() ? nullptr : chosen.front();
+            if (command != nullptr) name += " " + command->get_name();
+        }
+    }
     return name + ": " + text;
 }
 
