@@ -163,33 +163,15 @@ ComparisonPartFile parse_comparison_part(const std::string& path,
                                          const std::string& text) {
     const json doc = part_json::parse(path, text);
     const PartReader reader(path);
-    const auto format = doc.is_object() ? doc.find("format") : doc.end();
-    if (format == doc.end() || *format != kComparisonPartFormat) {
-        reader.fail(std::string("not a compare part (no \"format\": \"") +
-                    kComparisonPartFormat +
-                    "\"; write one with deltaseek compare --shard K/N)");
-    }
-    const std::int64_t version = reader.whole(doc, "version", "");
-    if (version != kComparisonPartVersion) {
-        reader.fail("compare part version " + std::to_string(version) +
-                    ", this deltaseek reads version " +
-                    std::to_string(kComparisonPartVersion));
-    }
+    part_json::PartHeader head = part_json::read_part_header(
+        reader, doc, kComparisonPartFormat, kComparisonPartVersion, "compare",
+        "deltaseek compare");
     ComparisonPartFile part;
-    const json& shard = reader.field(doc, "shard", "");
-    const std::int64_t index = reader.whole(shard, "index", "shard.");
-    const std::int64_t count = reader.whole(shard, "count", "shard.");
-    if (count < 1 || index < 1 || index > count ||
-        count > std::numeric_limits<int>::max()) {
-        reader.fail("'shard' must be K of N with 1 <= K <= N, got " +
-                    std::to_string(index) + " of " + std::to_string(count));
-    }
-    part.share = {static_cast<int>(index - 1), static_cast<int>(count)};
-    part.content_hash = reader.text(doc, "content_hash", "");
-    const json& build = reader.field(doc, "deltaseek", "");
-    part.deltaseek_version = reader.text(build, "version", "deltaseek.");
-    part.deltaseek_commit = reader.text(build, "commit", "deltaseek.");
-    part.provenance = part_json::read_provenance(reader, doc);
+    part.share = head.share;
+    part.content_hash = std::move(head.content_hash);
+    part.deltaseek_version = std::move(head.deltaseek_version);
+    part.deltaseek_commit = std::move(head.deltaseek_commit);
+    part.provenance = std::move(head.provenance);
     part.seeds = seeds_of(reader, doc, "seeds", "");
     part.ties = small_whole(reader, doc, "ties", "");
     const json& result = reader.field(doc, "result", "");

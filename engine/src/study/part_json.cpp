@@ -168,6 +168,37 @@ Provenance read_provenance(const PartReader& reader, const json& doc) {
     return provenance;
 }
 
+PartHeader read_part_header(const PartReader& reader, const json& doc, const char* format,
+                            std::int64_t version, const std::string& kind,
+                            const std::string& command) {
+    const auto found = doc.is_object() ? doc.find("format") : doc.end();
+    if (found == doc.end() || *found != format) {
+        reader.fail("not a " + kind + " part (no \"format\": \"" + format +
+                    "\"; write one with " + command + " --shard K/N)");
+    }
+    const std::int64_t read_version = reader.whole(doc, "version", "");
+    if (read_version != version) {
+        reader.fail(kind + " part version " + std::to_string(read_version) +
+                    ", this deltaseek reads version " + std::to_string(version));
+    }
+    PartHeader head;
+    const json& shard = reader.field(doc, "shard", "");
+    const std::int64_t index = reader.whole(shard, "index", "shard.");
+    const std::int64_t count = reader.whole(shard, "count", "shard.");
+    if (count < 1 || index < 1 || index > count ||
+        count > std::numeric_limits<int>::max()) {
+        reader.fail("'shard' must be K of N with 1 <= K <= N, got " +
+                    std::to_string(index) + " of " + std::to_string(count));
+    }
+    head.share = {static_cast<int>(index - 1), static_cast<int>(count)};
+    head.content_hash = reader.text(doc, "content_hash", "");
+    const json& build = reader.field(doc, "deltaseek", "");
+    head.deltaseek_version = reader.text(build, "version", "deltaseek.");
+    head.deltaseek_commit = reader.text(build, "commit", "deltaseek.");
+    head.provenance = read_provenance(reader, doc);
+    return head;
+}
+
 std::string read_text(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, "cannot open for reading");

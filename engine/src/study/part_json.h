@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "deltaseek/provenance.h"
+#include "deltaseek/tiled_sweep.h"
 
 namespace deltaseek::part_json {
 
@@ -42,6 +43,21 @@ json option_json(const OptionValue& value);
 // {"command", "files": [{"role", "path", "sha256"}], "options": {...}}.
 json provenance_json(const Provenance& provenance);
 Provenance read_provenance(const PartReader& reader, const json& doc);
+
+// The fields every part file starts with.
+struct PartHeader {
+    Share share;  // index from 0 (the file says K = index + 1) of count
+    std::string content_hash;
+    std::string deltaseek_version;
+    std::string deltaseek_commit;
+    Provenance provenance;
+};
+
+// Reads them from `doc`, which must say "format": `format` and "version": `version`;
+// `kind` ("sweep", "compare") names the part in the errors, `command` how to write one.
+PartHeader read_part_header(const PartReader& reader, const json& doc, const char* format,
+                            std::int64_t version, const std::string& kind,
+                            const std::string& command);
 
 // The file's bytes; InputError when it cannot be read.
 std::string read_text(const std::string& path);

@@ -125,33 +125,15 @@ std::string part_format_of(const std::string& path, const std::string& text) {
 SweepPartFile parse_sweep_part(const std::string& path, const std::string& text) {
     const json doc = part_json::parse(path, text);
     const part_json::PartReader reader(path);
-    const auto format = doc.is_object() ? doc.find("format") : doc.end();
-    if (format == doc.end() || *format != kSweepPartFormat) {
-        reader.fail(std::string("not a sweep part (no \"format\": \"") +
-                    kSweepPartFormat + "\"; write one with deltaseek sweep --shard K/N)");
-    }
-    const std::int64_t version = reader.whole(doc, "version", "");
-    if (version != kSweepPartVersion) {
-        reader.fail("sweep part version " + std::to_string(version) +
-                    ", this deltaseek reads version " +
-                    std::to_string(kSweepPartVersion));
-    }
+    part_json::PartHeader head = part_json::read_part_header(
+        reader, doc, kSweepPartFormat, kSweepPartVersion, "sweep", "deltaseek sweep");
     SweepPartFile part;
-    const json& shard = reader.field(doc, "shard", "");
-    const std::int64_t index = reader.whole(shard, "index", "shard.");
-    const std::int64_t count = reader.whole(shard, "count", "shard.");
-    if (count < 1 || index < 1 || index > count ||
-        count > std::numeric_limits<int>::max()) {
-        reader.fail("'shard' must be K of N with 1 <= K <= N, got " +
-                    std::to_string(index) + " of " + std::to_string(count));
-    }
-    part.share = {static_cast<int>(index - 1), static_cast<int>(count)};
-    part.content_hash = reader.text(doc, "content_hash", "");
-    const json& build = reader.field(doc, "deltaseek", "");
-    part.deltaseek_version = reader.text(build, "version", "deltaseek.");
-    part.deltaseek_commit = reader.text(build, "commit", "deltaseek.");
+    part.share = head.share;
+    part.content_hash = std::move(head.content_hash);
+    part.deltaseek_version = std::move(head.deltaseek_version);
+    part.deltaseek_commit = std::move(head.deltaseek_commit);
+    part.provenance = std::move(head.provenance);
     part.backend = reader.text(doc, "backend", "");
-    part.provenance = part_json::read_provenance(reader, doc);
     const json& changes = reader.array(doc, "changes", "");
     for (std::size_t i = 0; i < changes.size(); ++i) {
         const std::string where = "changes[" + std::to_string(i) + "].";
