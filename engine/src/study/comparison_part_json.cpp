@@ -137,13 +137,9 @@ std::string comparison_content_hash(const Provenance& provenance, int shard_coun
 }
 
 std::string comparison_part_json(const ComparisonPartFile& part) {
-    json doc;
-    doc["format"] = kComparisonPartFormat;
-    doc["version"] = kComparisonPartVersion;
-    doc["shard"] = {{"index", part.share.index + 1}, {"count", part.share.count}};
-    doc["content_hash"] = part.content_hash;
-    doc["deltaseek"] = {{"version", part.deltaseek_version},
-                        {"commit", part.deltaseek_commit}};
+    json doc = part_json::part_header_json(kComparisonPartFormat, kComparisonPartVersion,
+                                           part.share, part.content_hash,
+                                           part.deltaseek_version, part.deltaseek_commit);
     doc["provenance"] = part_json::provenance_json(part.provenance);
     doc["seeds"] = part.seeds;
     doc["ties"] = part.ties;

@@ -168,6 +168,19 @@ Provenance read_provenance(const PartReader& reader, const json& doc) {
     return provenance;
 }
 
+json part_header_json(const char* format, int version, Share share,
+                      const std::string& content_hash,
+                      const std::string& deltaseek_version,
+                      const std::string& deltaseek_commit) {
+    json doc;
+    doc["format"] = format;
+    doc["version"] = version;
+    doc["shard"] = {{"index", share.index + 1}, {"count", share.count}};
+    doc["content_hash"] = content_hash;
+    doc["deltaseek"] = {{"version", deltaseek_version}, {"commit", deltaseek_commit}};
+    return doc;
+}
+
 PartHeader read_part_header(const PartReader& reader, const json& doc, const char* format,
                             std::int64_t version, const std::string& kind,
                             const std::string& command) {

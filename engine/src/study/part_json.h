@@ -53,6 +53,13 @@ struct PartHeader {
     Provenance provenance;
 };
 
+// A part file's first fields: format, version, shard (K from 1), content hash and
+// the build that wrote it.
+json part_header_json(const char* format, int version, Share share,
+                      const std::string& content_hash,
+                      const std::string& deltaseek_version,
+                      const std::string& deltaseek_commit);
+
 // Reads them from `doc`, which must say "format": `format` and "version": `version`;
 // `kind` ("sweep", "compare") names the part in the errors, `command` how to write one.
 PartHeader read_part_header(const PartReader& reader, const json& doc, const char* format,

@@ -81,13 +81,9 @@ std::string sweep_content_hash(const Provenance& provenance, const std::string& 
 }
 
 std::string sweep_part_json(const SweepPartFile& part) {
-    json doc;
-    doc["format"] = kSweepPartFormat;
-    doc["version"] = kSweepPartVersion;
-    doc["shard"] = {{"index", part.share.index + 1}, {"count", part.share.count}};
-    doc["content_hash"] = part.content_hash;
-    doc["deltaseek"] = {{"version", part.deltaseek_version},
-                        {"commit", part.deltaseek_commit}};
+    json doc = part_json::part_header_json(kSweepPartFormat, kSweepPartVersion,
+                                           part.share, part.content_hash,
+                                           part.deltaseek_version, part.deltaseek_commit);
     doc["backend"] = part.backend;
     doc["provenance"] = part_json::provenance_json(part.provenance);
     json changes = json::array();
