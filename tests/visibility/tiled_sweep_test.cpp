@@ -64,16 +64,21 @@ TEST(TiledSweep, MatchesTheMaterialisedSweepAtAnyTileAndThreadCount) {
                 h.scene, h.robot, candidates, sensor, scorer.engine(), h.robot.camera);
             ASSERT_GT(whole.poses.size(), 900u);
             for (const std::int64_t tile : {1, 7, 333, 4096}) {
-                TiledSweepOptions options;
-                options.tile_poses = tile;
-                SCOPED_TRACE(std::string(to_string(sensor)) + " tile " +
-                             std::to_string(tile) + " threads " +
-                             std::to_string(threads));
-                const SweepPart part = sweep_tiled(scorer, h.robot, candidates, sensor,
-                                                   h.robot.camera, options);
-                EXPECT_EQ(part.first_base, 0);
-                EXPECT_EQ(part.end_base, candidates.base_pose_count());
-                expect_same(part, whole);
+                // Kernel threads, and tile threads: each adds to a part of its own.
+                for (const int tile_threads : {1, 2, 3}) {
+                    TiledSweepOptions options;
+                    options.tile_poses = tile;
+                    options.threads = tile_threads;
+                    SCOPED_TRACE(std::string(to_string(sensor)) + " tile " +
+                                 std::to_string(tile) + " threads " +
+                                 std::to_string(threads) + " tile threads " +
+                                 std::to_string(tile_threads));
+                    const SweepPart part = sweep_tiled(scorer, h.robot, candidates,
+                                                       sensor, h.robot.camera, options);
+                    EXPECT_EQ(part.first_base, 0);
+                    EXPECT_EQ(part.end_base, candidates.base_pose_count());
+                    expect_same(part, whole);
+                }
             }
         }
     }
