@@ -8,20 +8,16 @@
 #include <vector>
 
 #include "deltaseek/comparison.h"
-#include "deltaseek/provenance.h"
-#include "deltaseek/tiled_sweep.h"
+#include "deltaseek/part_file.h"
 
 namespace deltaseek {
 
 inline constexpr const char* kComparisonPartFormat = "deltaseek compare part";
 inline constexpr int kComparisonPartVersion = 1;
 
-struct ComparisonPartFile {
-    Share share;               // index from 0 (the file says K = index + 1) of count
-    std::string content_hash;  // comparison_content_hash()
-    std::string deltaseek_version;
-    std::string deltaseek_commit;
-    Provenance provenance;   // command "compare", input files, every results option
+// content_hash is comparison_content_hash(); the provenance holds command "compare",
+// the input files and every option that changes results; no backend.
+struct ComparisonPartFile : PartHeader {
     std::vector<int> seeds;  // of the whole comparison
     int ties = 0;            // random tie orders per run (0: index order only)
     // This share's seeds (result.seeds), runs and tie runs; no summary.

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "deltaseek/part_file.h"
 #include "deltaseek/provenance.h"
 #include "deltaseek/scenario.h"
 #include "deltaseek/tiled_sweep.h"
@@ -30,13 +31,8 @@ struct ChangeLabel {
 std::vector<ChangeLabel> change_labels(const Scenario& scenario);
 
 // One shard's exact result, as its part file holds it.
-struct SweepPartFile {
-    Share share;               // index from 0 (the file says K = index + 1) of count
-    std::string content_hash;  // sweep_content_hash() of the fields below
-    std::string deltaseek_version;
-    std::string deltaseek_commit;
-    std::string backend;  // in the hash, not in the sweep's document
-    Provenance provenance;
+// content_hash is sweep_content_hash() of the header's provenance and backend.
+struct SweepPartFile : PartHeader {
     std::vector<ChangeLabel> changes;
     double seconds = 0.0;                  // this shard's sweep time
     std::vector<std::int64_t> base_poses;  // per embodiment, all of its base poses

@@ -137,9 +137,8 @@ std::string comparison_content_hash(const Provenance& provenance, int shard_coun
 }
 
 std::string comparison_part_json(const ComparisonPartFile& part) {
-    json doc = part_json::part_header_json(kComparisonPartFormat, kComparisonPartVersion,
-                                           part.share, part.content_hash,
-                                           part.deltaseek_version, part.deltaseek_commit);
+    json doc =
+        part_json::part_header_json(kComparisonPartFormat, kComparisonPartVersion, part);
     doc["provenance"] = part_json::provenance_json(part.provenance);
     doc["seeds"] = part.seeds;
     doc["ties"] = part.ties;
@@ -159,15 +158,10 @@ ComparisonPartFile parse_comparison_part(const std::string& path,
                                          const std::string& text) {
     const json doc = part_json::parse(path, text);
     const PartReader reader(path);
-    part_json::PartHeader head = part_json::read_part_header(
+    ComparisonPartFile part;
+    static_cast<PartHeader&>(part) = part_json::read_part_header(
         reader, doc, kComparisonPartFormat, kComparisonPartVersion, "compare",
         "deltaseek compare");
-    ComparisonPartFile part;
-    part.share = head.share;
-    part.content_hash = std::move(head.content_hash);
-    part.deltaseek_version = std::move(head.deltaseek_version);
-    part.deltaseek_commit = std::move(head.deltaseek_commit);
-    part.provenance = std::move(head.provenance);
     part.seeds = seeds_of(reader, doc, "seeds", "");
     part.ties = small_whole(reader, doc, "ties", "");
     const json& result = reader.field(doc, "result", "");
@@ -199,12 +193,8 @@ ComparisonResult merge_comparison_parts(const std::vector<std::string>& paths,
             "merge_comparison_parts: " + std::to_string(paths.size()) + " paths for " +
             std::to_string(parts.size()) + " parts");
     }
-    std::vector<part_json::PartHead> heads;
-    for (const ComparisonPartFile& part : parts) {
-        heads.push_back({part.share.index, part.share.count, part.content_hash,
-                         part.deltaseek_version, part.deltaseek_commit, &part.provenance,
-                         ""});
-    }
+    std::vector<const PartHeader*> heads;
+    for (const ComparisonPartFile& part : parts) heads.push_back(&part);
     const std::vector<std::size_t> file_of_shard = part_json::order_parts(paths, heads);
     const ComparisonPartFile& head = parts[file_of_shard[0]];
     const std::size_t settings = head.result.runs.size() / head.result.seeds.size();

@@ -73,11 +73,12 @@ std::string roles_of(const Provenance& provenance) {
 
 std::string short_hash(const std::string& sha256) { return sha256.substr(0, 12); }
 
-std::string part_name(const PartHead& part) {
-    return "part " + std::to_string(part.index + 1) + " of " + std::to_string(part.count);
-}
-
 }  // namespace
+
+std::string part_name(const PartHeader& part) {
+    return "part " + std::to_string(part.share.index + 1) + " of " +
+           std::to_string(part.share.count);
+}
 
 void PartReader::fail(const std::string& message) const {
     throw InputError(path_, message);
@@ -168,16 +169,14 @@ Provenance read_provenance(const PartReader& reader, const json& doc) {
     return provenance;
 }
 
-json part_header_json(const char* format, int version, Share share,
-                      const std::string& content_hash,
-                      const std::string& deltaseek_version,
-                      const std::string& deltaseek_commit) {
+json part_header_json(const char* format, int version, const PartHeader& header) {
     json doc;
     doc["format"] = format;
     doc["version"] = version;
-    doc["shard"] = {{"index", share.index + 1}, {"count", share.count}};
-    doc["content_hash"] = content_hash;
-    doc["deltaseek"] = {{"version", deltaseek_version}, {"commit", deltaseek_commit}};
+    doc["shard"] = {{"index", header.share.index + 1}, {"count", header.share.count}};
+    doc["content_hash"] = header.content_hash;
+    doc["deltaseek"] = {{"version", header.deltaseek_version},
+                        {"commit", header.deltaseek_commit}};
     return doc;
 }
 
@@ -283,43 +282,44 @@ std::string differences(const Provenance& a, const std::string& backend_a,
 }
 
 std::vector<std::size_t> order_parts(const std::vector<std::string>& paths,
-                                     const std::vector<PartHead>& heads) {
+                                     const std::vector<const PartHeader*>& heads) {
     if (heads.empty()) throw InputError("deltaseek merge", "no part files given");
     const BuildInfo& build = build_info();
     for (std::size_t i = 0; i < heads.size(); ++i) {
-        if (heads[i].deltaseek_version == build.version &&
-            heads[i].deltaseek_commit == build.commit)
+        if (heads[i]->deltaseek_version == build.version &&
+            heads[i]->deltaseek_commit == build.commit)
             continue;
-        throw InputError(
-            paths[i], "written by deltaseek " + heads[i].deltaseek_version + " (commit " +
-                          heads[i].deltaseek_commit + "), this is " + build.version +
-                          " (commit " + build.commit +
-                          "): merge with the deltaseek that wrote the parts");
+        throw InputError(paths[i],
+                         "written by deltaseek " + heads[i]->deltaseek_version +
+                             " (commit " + heads[i]->deltaseek_commit + "), this is " +
+                             build.version + " (commit " + build.commit +
+                             "): merge with the deltaseek that wrote the parts");
     }
     // Shard order, whatever the order of the files (a glob's).
-    const int count = heads[0].count;
+    const int count = heads[0]->share.count;
     constexpr std::size_t kNone = static_cast<std::size_t>(-1);
     std::vector<std::size_t> file_of_shard(static_cast<std::size_t>(count), kNone);
     for (std::size_t i = 0; i < heads.size(); ++i) {
-        if (heads[i].count != count) {
-            throw InputError(paths[i], part_name(heads[i]) + ", but " + paths[0] +
-                                           " is " + part_name(heads[0]));
+        if (heads[i]->share.count != count) {
+            throw InputError(paths[i], part_name(*heads[i]) + ", but " + paths[0] +
+                                           " is " + part_name(*heads[0]));
         }
-        std::size_t& slot = file_of_shard[static_cast<std::size_t>(heads[i].index)];
+        std::size_t& slot =
+            file_of_shard[static_cast<std::size_t>(heads[i]->share.index)];
         if (slot != kNone) {
-            throw InputError(paths[i], part_name(heads[i]) + " again (" + paths[slot] +
+            throw InputError(paths[i], part_name(*heads[i]) + " again (" + paths[slot] +
                                            " is that part too)");
         }
         slot = i;
     }
     const std::size_t first = file_of_shard[0] == kNone ? 0 : file_of_shard[0];
     for (std::size_t i = 0; i < heads.size(); ++i) {
-        if (heads[i].content_hash == heads[first].content_hash) continue;
+        if (heads[i]->content_hash == heads[first]->content_hash) continue;
         throw InputError(paths[i],
                          "content hash differs from " + paths[first] +
                              "'s: a run of other inputs; differing: " +
-                             differences(*heads[first].provenance, heads[first].backend,
-                                         *heads[i].provenance, heads[i].backend));
+                             differences(heads[first]->provenance, heads[first]->backend,
+                                         heads[i]->provenance, heads[i]->backend));
     }
     for (int k = 0; k < count; ++k) {
         if (file_of_shard[static_cast<std::size_t>(k)] != kNone) continue;

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "deltaseek/part_file.h"
 #include "deltaseek/provenance.h"
-#include "deltaseek/tiled_sweep.h"
 
 namespace deltaseek::part_json {
 
@@ -44,24 +44,13 @@ json option_json(const OptionValue& value);
 json provenance_json(const Provenance& provenance);
 Provenance read_provenance(const PartReader& reader, const json& doc);
 
-// The fields every part file starts with.
-struct PartHeader {
-    Share share;  // index from 0 (the file says K = index + 1) of count
-    std::string content_hash;
-    std::string deltaseek_version;
-    std::string deltaseek_commit;
-    Provenance provenance;
-};
-
 // A part file's first fields: format, version, shard (K from 1), content hash and
-// the build that wrote it.
-json part_header_json(const char* format, int version, Share share,
-                      const std::string& content_hash,
-                      const std::string& deltaseek_version,
-                      const std::string& deltaseek_commit);
+// the build that wrote it (a sweep adds its backend, and each its provenance).
+json part_header_json(const char* format, int version, const PartHeader& header);
 
-// Reads them from `doc`, which must say "format": `format` and "version": `version`;
-// `kind` ("sweep", "compare") names the part in the errors, `command` how to write one.
+// Reads them and the provenance from `doc`, which must say "format": `format` and
+// "version": `version` (the backend is the caller's); `kind` ("sweep", "compare")
+// names the part in the errors, `command` how to write one.
 PartHeader read_part_header(const PartReader& reader, const json& doc, const char* format,
                             std::int64_t version, const std::string& kind,
                             const std::string& command);
@@ -82,21 +71,13 @@ std::string content_hash(const std::string& format, int version,
 std::string differences(const Provenance& a, const std::string& backend_a,
                         const Provenance& b, const std::string& backend_b);
 
-// The facts of one part that the order checks read.
-struct PartHead {
-    int index = 0;  // from 0
-    int count = 1;
-    std::string content_hash;
-    std::string deltaseek_version;
-    std::string deltaseek_commit;
-    const Provenance* provenance = nullptr;
-    std::string backend;
-};
+// "part K of N".
+std::string part_name(const PartHeader& part);
 
 // file_of_shard[k]: the part (index into heads) of shard k. One line InputError for a
 // part of another deltaseek build, different shard counts or content hashes, a
 // duplicated or a missing part.
 std::vector<std::size_t> order_parts(const std::vector<std::string>& paths,
-                                     const std::vector<PartHead>& heads);
+                                     const std::vector<const PartHeader*>& heads);
 
 }  // namespace deltaseek::part_json

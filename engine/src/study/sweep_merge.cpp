@@ -7,15 +7,6 @@
 #include "study/part_json.h"
 
 namespace deltaseek {
-namespace {
-
-std::string part_name(const SweepPartFile& part) {
-    return "part " + std::to_string(part.share.index + 1) + " of " +
-           std::to_string(part.share.count);
-}
-
-}  // namespace
-
 std::vector<ChangeLabel> change_labels(const Scenario& scenario) {
     std::vector<ChangeLabel> labels;
     labels.reserve(scenario.changes.size());
@@ -31,12 +22,8 @@ MergedSweep merge_sweep_parts(const std::vector<std::string>& paths,
                                     " paths for " + std::to_string(parts.size()) +
                                     " parts");
     }
-    std::vector<part_json::PartHead> heads;
-    for (const SweepPartFile& part : parts) {
-        heads.push_back({part.share.index, part.share.count, part.content_hash,
-                         part.deltaseek_version, part.deltaseek_commit, &part.provenance,
-                         part.backend});
-    }
+    std::vector<const PartHeader*> heads;
+    for (const SweepPartFile& part : parts) heads.push_back(&part);
     const std::vector<std::size_t> file_of_shard = part_json::order_parts(paths, heads);
 
     const std::size_t first = file_of_shard[0];
@@ -68,7 +55,8 @@ MergedSweep merge_sweep_parts(const std::vector<std::string>& paths,
                 std::string what = error.what();
                 const std::string prefix = "SweepPart::append: ";
                 if (what.rfind(prefix, 0) == 0) what = what.substr(prefix.size());
-                throw InputError(paths[i], part_name(part) + " does not follow part " +
+                throw InputError(paths[i], part_json::part_name(part) +
+                                               " does not follow part " +
                                                std::to_string(k) + " (" + what +
                                                "): the ranges overlap or leave a gap");
             }

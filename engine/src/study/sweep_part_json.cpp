@@ -81,9 +81,7 @@ std::string sweep_content_hash(const Provenance& provenance, const std::string& 
 }
 
 std::string sweep_part_json(const SweepPartFile& part) {
-    json doc = part_json::part_header_json(kSweepPartFormat, kSweepPartVersion,
-                                           part.share, part.content_hash,
-                                           part.deltaseek_version, part.deltaseek_commit);
+    json doc = part_json::part_header_json(kSweepPartFormat, kSweepPartVersion, part);
     doc["backend"] = part.backend;
     doc["provenance"] = part_json::provenance_json(part.provenance);
     json changes = json::array();
@@ -121,14 +119,9 @@ std::string part_format_of(const std::string& path, const std::string& text) {
 SweepPartFile parse_sweep_part(const std::string& path, const std::string& text) {
     const json doc = part_json::parse(path, text);
     const part_json::PartReader reader(path);
-    part_json::PartHeader head = part_json::read_part_header(
-        reader, doc, kSweepPartFormat, kSweepPartVersion, "sweep", "deltaseek sweep");
     SweepPartFile part;
-    part.share = head.share;
-    part.content_hash = std::move(head.content_hash);
-    part.deltaseek_version = std::move(head.deltaseek_version);
-    part.deltaseek_commit = std::move(head.deltaseek_commit);
-    part.provenance = std::move(head.provenance);
+    static_cast<PartHeader&>(part) = part_json::read_part_header(
+        reader, doc, kSweepPartFormat, kSweepPartVersion, "sweep", "deltaseek sweep");
     part.backend = reader.text(doc, "backend", "");
     const json& changes = reader.array(doc, "changes", "");
     for (std::size_t i = 0; i < changes.size(); ++i) {
