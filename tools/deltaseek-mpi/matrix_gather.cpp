@@ -96,7 +96,7 @@ int gather_matrix(int rank, int ranks, const RankRows& mine, AtomicFileWriter* o
     const auto append = [&](std::string_view chunk) {
         if (status != 0) return;
         try {
-            out->append(std::string(chunk));
+            out->append(chunk);
         } catch (const InputError& e) {
             status = 2;
             error = e.what();

@@ -16,6 +16,7 @@
 
 #include "cli_main.h"
 #include "compare_run.h"
+#include "gather_to_root.h"
 
 namespace deltaseek::cli {
 namespace {
@@ -198,27 +199,6 @@ void add_compare(CLI::App& app, const Rank& rank,
     });
 }
 
-// Every rank's runs as bytes, on rank 0 in rank order (empty elsewhere).
-std::vector<std::string> gather_runs(const Rank& rank, const std::string& mine) {
-    const int length = static_cast<int>(mine.size());
-    std::vector<int> lengths(static_cast<std::size_t>(rank.count));
-    MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-    std::vector<int> offsets(lengths.size(), 0);
-    for (std::size_t r = 1; r < lengths.size(); ++r)
-        offsets[r] = offsets[r - 1] + lengths[r - 1];
-    std::string all(
-        rank.index == 0 ? static_cast<std::size_t>(offsets.back() + lengths.back()) : 0,
-        '\0');
-    MPI_Gatherv(mine.data(), length, MPI_BYTE, all.data(), lengths.data(), offsets.data(),
-                MPI_BYTE, 0, MPI_COMM_WORLD);
-    std::vector<std::string> by_rank;
-    if (rank.index != 0) return by_rank;
-    for (std::size_t r = 0; r < lengths.size(); ++r)
-        by_rank.push_back(all.substr(static_cast<std::size_t>(offsets[r]),
-                                     static_cast<std::size_t>(lengths[r])));
-    return by_rank;
-}
-
 // Rank 0: its own result with every rank's runs, each (arm, distance, planner) block
 // in seed order (rank 0's seeds, then rank 1's, ...), and their summary.
 ComparisonResult merged_result(const LocalCompare& local,
@@ -259,12 +239,13 @@ ComparisonResult merged_result(const LocalCompare& local,
 }
 
 int reduce_and_print(const Rank& rank, const LocalCompare& local) {
-    const std::vector<std::string> by_rank =
-        gather_runs(rank, encode_runs(local.result ? &*local.result : nullptr));
+    const std::vector<std::string> by_rank = gather_to_root(
+        rank, encode_runs(local.result ? &*local.result : nullptr), MPI_BYTE);
     int status = 0;
     if (rank.index == 0) {
         try {
-            emit_comparison(local.options, merged_result(local, by_rank));
+            emit_comparison(local.options.json, local.options.out,
+                            merged_result(local, by_rank));
         } catch (const InputError& e) {
             status = 2;
             std::cerr << one_line(e.what()) << "\n";

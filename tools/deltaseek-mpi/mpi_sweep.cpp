@@ -15,6 +15,7 @@
 #include <deltaseek/deltaseek.h>
 
 #include "cli_main.h"
+#include "gather_to_root.h"
 #include "matrix_gather.h"
 #include "part_codec.h"
 #include "sweep_run.h"
@@ -69,29 +70,6 @@ void add_sweep(CLI::App& app, const Rank& rank, const std::shared_ptr<LocalSweep
     });
 }
 
-// Every rank's parts, on rank 0 in rank order (empty elsewhere).
-std::vector<std::vector<std::int64_t>> gather_parts(const Rank& rank,
-                                                    const std::vector<SweepPart>& parts) {
-    const std::vector<std::int64_t> mine = encode_parts(parts);
-    const int length = static_cast<int>(mine.size());
-    std::vector<int> lengths(static_cast<std::size_t>(rank.count));
-    MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
-    std::vector<int> offsets(lengths.size(), 0);
-    for (std::size_t r = 1; r < lengths.size(); ++r)
-        offsets[r] = offsets[r - 1] + lengths[r - 1];
-    std::vector<std::int64_t> all(
-        rank.index == 0 ? static_cast<std::size_t>(offsets.back() + lengths.back()) : 0);
-    MPI_Gatherv(mine.data(), length, MPI_INT64_T, all.data(), lengths.data(),
-                offsets.data(), MPI_INT64_T, 0, MPI_COMM_WORLD);
-    std::vector<std::vector<std::int64_t>> by_rank;
-    if (rank.index != 0) return by_rank;
-    for (std::size_t r = 0; r < lengths.size(); ++r) {
-        by_rank.emplace_back(all.begin() + offsets[r],
-                             all.begin() + offsets[r] + lengths[r]);
-    }
-    return by_rank;
-}
-
 // Rank 0: the ranks' parts appended in rank order, exactly the parts of one sweep over
 // every base pose.
 std::vector<SweepPart> merged_parts(
@@ -117,7 +95,7 @@ int reduce_and_print(const Rank& rank, const LocalSweep& local) {
     double slowest = outcome.seconds;
     MPI_Reduce(&outcome.seconds, &slowest, 1, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
     const std::vector<std::vector<std::int64_t>> by_rank =
-        gather_parts(rank, outcome.parts);
+        gather_to_root(rank, encode_parts(outcome.parts), MPI_INT64_T);
     int status = 0;
     std::string error;
     std::vector<SweepPart> parts;
