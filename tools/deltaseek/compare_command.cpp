@@ -97,7 +97,7 @@ void run(const CompareOptions& options, const std::string& shard) {
                   std::move(inputs.comparison));
         return;
     }
-    emit_comparison(options,
+    emit_comparison(options.json, options.out,
                     run_comparison(inputs.bundle, inputs.robot, inputs.comparison));
 }
 

@@ -205,15 +205,14 @@ CompareInputs compare_inputs(const CompareOptions& options) {
     return inputs;
 }
 
-void emit_comparison(const CompareOptions& options, const ComparisonResult& result) {
-    const std::string json = comparison_json(result);
-    const std::string table = comparison_table(result);
-    if (!options.out.empty()) {
-        std::string dir = options.out;
+void emit_comparison(bool json, const std::string& out, const ComparisonResult& result) {
+    const std::string text = json ? comparison_json(result) : comparison_table(result);
+    if (!out.empty()) {
+        std::string dir = out;
         while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
         write_folder_atomically(dir, comparison_files(result));
     }
-    std::cout << (options.json ? json : table);
+    std::cout << text;
 }
 
 }  // namespace deltaseek::cli

@@ -48,6 +48,6 @@ struct CompareInputs {
 CompareInputs compare_inputs(const CompareOptions& options);
 
 // Writes --out's folder (atomically) and prints the table, or the JSON with --json.
-void emit_comparison(const CompareOptions& options, const ComparisonResult& result);
+void emit_comparison(bool json, const std::string& out, const ComparisonResult& result);
 
 }  // namespace deltaseek::cli

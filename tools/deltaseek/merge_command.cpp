@@ -10,6 +10,7 @@
 #include <deltaseek/comparison_report.h>
 
 #include "command_registry.h"
+#include "compare_run.h"
 #include "sweep_run.h"
 
 namespace deltaseek::cli {
@@ -36,15 +37,8 @@ void merge_comparison(const MergeOptions& options,
     std::vector<ComparisonPartFile> parts;
     for (std::size_t i = 0; i < texts.size(); ++i)
         parts.push_back(parse_comparison_part(options.parts[i], texts[i]));
-    const ComparisonResult result = merge_comparison_parts(options.parts, parts);
-    const std::string text =
-        options.output.json ? comparison_json(result) : comparison_table(result);
-    if (!options.output.out.empty()) {
-        std::string dir = options.output.out;
-        while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
-        write_folder_atomically(dir, comparison_files(result));
-    }
-    std::cout << text;
+    emit_comparison(options.output.json, options.output.out,
+                    merge_comparison_parts(options.parts, parts));
 }
 
 void run(const MergeOptions& options) {

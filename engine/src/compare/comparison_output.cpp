@@ -7,18 +7,14 @@
 #include <nlohmann/json.hpp>
 
 #include "deltaseek/comparison.h"
+#include "io/rounded.h"
 
 namespace deltaseek {
 namespace {
 
 const char* kShareKeys[4] = {"25%", "50%", "75%", "100%"};
 
-// x rounded to `digits` decimals; -0 prints as 0.
-double rounded(double x, int digits) {
-    const double scale = std::pow(10.0, digits);
-    const double r = std::round(x * scale) / scale;
-    return r == 0.0 ? 0.0 : r;
-}
+double rounded(double x, int digits) { return rounded_to(x, digits); }
 
 std::string fixed(double x, int digits) {
     char text[64];

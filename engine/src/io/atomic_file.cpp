@@ -141,7 +141,7 @@ AtomicFileWriter::~AtomicFileWriter() {
     fs::remove(temporary_, ec);
 }
 
-void AtomicFileWriter::append(const std::string& piece) {
+void AtomicFileWriter::append(std::string_view piece) {
     if (committed_) throw std::logic_error("AtomicFileWriter::append after commit");
     errno = 0;
     out_.write(piece.data(), static_cast<std::streamsize>(piece.size()));
