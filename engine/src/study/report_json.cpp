@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <numbers>
-#include <variant>
 
 #include <nlohmann/json.hpp>
 
@@ -10,6 +9,7 @@
 #include "deltaseek/pose.h"
 #include "deltaseek/replay_report.h"
 #include "study/json_numbers.h"
+#include "study/part_json.h"
 #include "study/sensing_comparison.h"
 
 namespace deltaseek {
@@ -149,10 +149,6 @@ json optional_number(const std::optional<double>& value, int digits) {
     return value ? json(rounded(*value, digits)) : json(nullptr);
 }
 
-json option_value(const OptionValue& value) {
-    return std::visit([](const auto& v) { return json(v); }, value);
-}
-
 // The header every JSON output starts with (docs/schemas/provenance.schema.json),
 // followed by the body's fields in their order.
 std::string document(const Provenance& provenance, const json& body) {
@@ -160,16 +156,11 @@ std::string document(const Provenance& provenance, const json& body) {
     doc["schema_version"] = kJsonSchemaVersion;
     doc["deltaseek"] = {{"version", build_info().version},
                         {"commit", build_info().commit}};
-    doc["command"] = provenance.command;
-    json files = json::array();
-    for (const InputFile& file : provenance.inputs) {
-        files.push_back(
-            {{"role", file.role}, {"path", file.path}, {"sha256", file.sha256}});
-    }
-    json options = json::object();
-    for (const auto& [name, value] : provenance.options)
-        options[name] = option_value(value);
-    doc["inputs"] = {{"files", std::move(files)}, {"options", std::move(options)}};
+    // The same files and options a part file's provenance holds.
+    json source = part_json::provenance_json(provenance);
+    doc["command"] = std::move(source["command"]);
+    doc["inputs"] = {{"files", std::move(source["files"])},
+                     {"options", std::move(source["options"])}};
     for (const auto& [key, value] : body.items()) doc[key] = value;
     return doc.dump(2) + "\n";
 }
