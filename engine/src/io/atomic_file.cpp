@@ -101,19 +101,11 @@ struct Staging {
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& content) {
-    const fs::path target(path);
-    const fs::path folder =
-        target.has_parent_path() ? target.parent_path() : fs::path(".");
-    require_folder(folder, path);
-    require_not_folder(target);
-    const fs::path temporary = temporary_beside(folder / target.filename());
-    write_whole(temporary, target, content);
-    std::error_code ec;
-    fs::rename(temporary, target, ec);
-    if (ec) {
-        fs::remove(temporary, ec);
-        throw InputError(path, "cannot write: " + ec.message());
-    }
+    // One file is a stream of one piece: the writer's checks, temporary and rename
+    // (and on any error the temporary removed by its destructor).
+    AtomicFileWriter out(path);
+    out.append(content);
+    out.commit();
 }
 
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
