@@ -173,13 +173,10 @@ void add_compare(CLI::App& app, const Rank& rank,
     command->callback([rank, local, job] {
         CompareInputs inputs = compare_inputs(local->options);
         ComparisonOptions& comparison = inputs.comparison;
-        local->ties =
-            comparison.tie_break == TieBreak::kRandom ? comparison.tie_seeds : 0;
+        local->ties = random_tie_orders(comparison);
         // With --manifest and --scenario there is one scenario: rank 0 runs it all.
-        const std::int64_t shares =
-            comparison.sample_scenarios
-                ? static_cast<std::int64_t>(comparison.seeds.size())
-                : 1;
+        local->seeds = comparison_seeds(inputs.bundle, comparison);
+        const auto shares = static_cast<std::int64_t>(local->seeds.size());
         for (int r = 0; r < rank.count; ++r) {
             const BaseRange range = range_of_share(shares, Share{r, rank.count});
             local->seeds_of_rank.push_back(range.end - range.first);
@@ -187,12 +184,10 @@ void add_compare(CLI::App& app, const Rank& rank,
         const BaseRange mine = range_of_share(shares, Share{rank.index, rank.count});
         if (mine.end > mine.first) {
             if (comparison.sample_scenarios) {
-                local->seeds = comparison.seeds;
-                comparison.seeds.assign(comparison.seeds.begin() + mine.first,
-                                        comparison.seeds.begin() + mine.end);
+                comparison.seeds.assign(local->seeds.begin() + mine.first,
+                                        local->seeds.begin() + mine.end);
             }
             local->result = run_comparison(inputs.bundle, inputs.robot, comparison);
-            if (!comparison.sample_scenarios) local->seeds = local->result->seeds;
         }
         job->command = kCompareJob;
         job->reduce = [rank, local] { return reduce_and_print(rank, *local); };

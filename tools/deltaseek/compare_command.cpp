@@ -34,9 +34,7 @@ Provenance compare_provenance(const CompareOptions& options, const SceneBundle& 
                                                                              : "storey"));
     if (!options.storey_seed.empty())
         provenance.add_option("storey_seed", options.storey_seed);
-    const std::vector<int> seeds =
-        compare.sample_scenarios ? compare.seeds : std::vector<int>{bundle.scenario.seed};
-    provenance.add_option("seeds", joined(seeds));
+    provenance.add_option("seeds", joined(comparison_seeds(bundle, compare)));
     provenance.add_option("density", options.density);
     provenance.add_option("unexpected_rate", options.unexpected_rate);
     provenance.add_option("budget", options.budget);
@@ -67,14 +65,13 @@ void run_shard(const CompareOptions& options, const std::string& shard,
     part.content_hash = comparison_content_hash(part.provenance, share.count);
     part.deltaseek_version = build_info().version;
     part.deltaseek_commit = build_info().commit;
-    part.seeds =
-        compare.sample_scenarios ? compare.seeds : std::vector<int>{bundle.scenario.seed};
+    part.seeds = comparison_seeds(bundle, compare);
     if (static_cast<std::size_t>(share.count) > part.seeds.size()) {
         throw InputError("--shard", "N must be at most the number of seeds (" +
                                         std::to_string(part.seeds.size()) + "), got '" +
                                         shard + "'");
     }
-    part.ties = compare.tie_break == TieBreak::kRandom ? compare.tie_seeds : 0;
+    part.ties = random_tie_orders(compare);
     const BaseRange range =
         range_of_share(static_cast<std::int64_t>(part.seeds.size()), share);
     compare.seeds.assign(part.seeds.begin() + range.first,

@@ -137,6 +137,14 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
 // seeds. Throws std::invalid_argument when the run counts do not fit the seeds.
 void summarize_comparison(ComparisonResult& result, int ties);
 
+// The seeds a comparison runs: options.seeds when it samples scenarios, else the seed
+// of the bundle's one scenario.
+std::vector<int> comparison_seeds(const SceneBundle& bundle,
+                                  const ComparisonOptions& options);
+
+// Random tie orders per run: options.tie_seeds with TieBreak::kRandom, else 0.
+int random_tie_orders(const ComparisonOptions& options);
+
 // Output: the §11 table (markdown), the JSON of docs/compare.md and a CSV of runs.
 std::string comparison_table(const ComparisonResult& result);
 std::string comparison_json(const ComparisonResult& result);

@@ -230,8 +230,7 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
 
     // The seeds' scenes: the nominal model is the bundle's, the scenario sampled.
     std::vector<SeedScene> scenes;
-    const std::vector<int> seeds =
-        options.sample_scenarios ? options.seeds : std::vector<int>{bundle.scenario.seed};
+    const std::vector<int> seeds = comparison_seeds(bundle, options);
     VisibilityOptions scoring = options.visibility;
     scoring.threads = 1;
     for (const int seed : seeds) {
@@ -250,7 +249,7 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
     result.seeds = seeds;
 
     // Every (arm, distance, planner, seed, tie order) is one task.
-    const int ties = options.tie_break == TieBreak::kRandom ? options.tie_seeds : 0;
+    const int ties = random_tie_orders(options);
     std::vector<Task> tasks;
     for (int a = 0; a < static_cast<int>(models.size()); ++a)
         for (int d = 0; d < static_cast<int>(costs.size()); ++d)
@@ -441,6 +440,16 @@ void summarize_comparison(ComparisonResult& result, int ties) {
         }
         result.summary.push_back(std::move(summary));
     }
+}
+
+std::vector<int> comparison_seeds(const SceneBundle& bundle,
+                                  const ComparisonOptions& options) {
+    return options.sample_scenarios ? options.seeds
+                                    : std::vector<int>{bundle.scenario.seed};
+}
+
+int random_tie_orders(const ComparisonOptions& options) {
+    return options.tie_break == TieBreak::kRandom ? options.tie_seeds : 0;
 }
 
 }  // namespace deltaseek
