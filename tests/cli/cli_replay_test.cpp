@@ -83,14 +83,23 @@ TEST(CliReplay, TextOutFileAndOutFolder) {
     ASSERT_EQ(result.status, 0) << result.err;
     EXPECT_TRUE(result.err.empty());
     EXPECT_NE(result.out.find("# Replay"), std::string::npos);
-    for (const char* name : {"replay.json", "replay.md", "detection_distance.svg"}) {
+    for (const char* name :
+         {"replay.json", "replay.md", "index.html", "figure_detection_distance.svg"}) {
         EXPECT_TRUE(std::filesystem::exists(dir + name)) << name;
     }
-    const std::string svg = test::read_file(dir + "detection_distance.svg");
+    const std::string svg = test::read_file(dir + "figure_detection_distance.svg");
     EXPECT_NE(svg.find("<svg"), std::string::npos);
     EXPECT_NE(svg.find("data-label=\"detections\""), std::string::npos);
     EXPECT_EQ(nlohmann::json::parse(test::read_file(dir + "replay.json"))["command"],
               "replay");
+    // E7, E19: the report embeds its figure and ends with the provenance; index.html.
+    const std::string md = test::read_file(dir + "replay.md");
+    EXPECT_NE(md.find("](figure_detection_distance.svg)"), std::string::npos);
+    EXPECT_NE(md.find("## Provenance"), std::string::npos);
+    EXPECT_NE(md.find("- command: `deltaseek replay`"), std::string::npos);
+    const std::string html = test::read_file(dir + "index.html");
+    EXPECT_NE(html.find("<h2>Provenance</h2>"), std::string::npos);
+    EXPECT_NE(html.find(svg), std::string::npos);  // the figure inline
 }
 
 TEST(CliReplay, HelpAndACameraOnlyTrajectoryWithTheChassis) {

@@ -490,8 +490,9 @@ TEST(CliCompareShard, MergedPartsWriteTheUnshardedComparison) {
                                               merged_dir.string() + joined(shuffled));
             ASSERT_EQ(merged.status, 0) << merged.err;
             EXPECT_EQ(merged.out, whole.out) << count << json;
-            for (const char* name : {"compare.json", "compare.csv", "compare.md",
-                                     "compare_curves.svg", "compare_arm.svg"}) {
+            for (const char* name :
+                 {"compare.json", "compare.csv", "compare.md", "index.html",
+                  "figure_compare_curves.svg", "figure_compare_arm.svg"}) {
                 ASSERT_TRUE(fs::exists(merged_dir / name)) << name;
                 EXPECT_EQ(test::read_file((merged_dir / name).string()),
                           test::read_file((whole_dir / name).string()))

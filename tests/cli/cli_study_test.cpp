@@ -101,6 +101,12 @@ TEST(CliStudy, SummaryNamesCapabilityAndRoutingMisses) {
     EXPECT_TRUE(result.err.empty()) << result.err;
     EXPECT_NE(result.out.find("chassis route: observes 5 of 8"), std::string::npos)
         << result.out;
+    // Stops (where the base halts) and viewpoints (camera poses) by their names.
+    EXPECT_NE(result.out.find("chassis route: observes 5 of 8 (11 stops, 75 viewpoints, "
+                              "24.59 m driven"),
+              std::string::npos)
+        << result.out;
+    EXPECT_EQ(result.out.find(" stations,"), std::string::npos) << result.out;
     EXPECT_NE(result.out.find("wrist route: observes 8 of 8"), std::string::npos);
     EXPECT_NE(result.out.find("H1-rack-tote             missed: capability limit"),
               std::string::npos);
@@ -185,6 +191,12 @@ TEST(CliStudy, SensingOption) {
     EXPECT_NE(continuous.out.find("chassis holds (incidence +1, height +0)"),
               std::string::npos)
         << continuous.out;
+    // Which count is which, in words: not "(stations 5; N samples)".
+    EXPECT_NE(
+        continuous.out.find("  chassis: stations only 5 of 8; along the path 6 of 8 ("),
+        std::string::npos)
+        << continuous.out;
+    EXPECT_EQ(continuous.out.find("(stations "), std::string::npos) << continuous.out;
 }
 
 // --planner picks any of the four planners; the paper's stays the default and leaves

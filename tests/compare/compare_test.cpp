@@ -2,6 +2,7 @@
 // the golden table of a small seeded run, and bad input (exit 2, one line, nothing
 // written).
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include "deltaseek/comparison.h"
 #include "deltaseek/comparison_report.h"
 #include "deltaseek/deltaseek.h"
+#include "study/svg_test_parse.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -41,6 +43,61 @@ TEST(Compare, TieOrderIsASeededPermutation) {
     EXPECT_EQ(*std::max_element(a.begin(), a.end()), 49);
 }
 
+// E4: titles and every other text fit the canvas by the writer's measure, the share
+// axis says what it counts, "±" not "+-", Okabe-Ito colours, not red/green. E7, E19:
+// compare.json starts with the provenance header; index.html; compare.md shows every
+// figure written and ends with the provenance block; figures named figure_*.svg.
+void figures_and_report_folder(const ComparisonResult& result) {
+    for (const std::string& svg :
+         {comparison_curves_svg(result), comparison_arm_svg(result)}) {
+        ASSERT_FALSE(svg.empty());
+        const double width = test::svg_width(svg);
+        for (const test::SvgText& t : test::svg_texts(svg)) {
+            if (t.rotated) continue;
+            EXPECT_GE(t.x0, 0.0) << t.content;
+            EXPECT_LE(t.x1, width) << t.content;
+        }
+        EXPECT_NE(svg.find(">injected changes detected (%)</text>"), std::string::npos);
+        EXPECT_EQ(svg.find("+-"), std::string::npos);
+        EXPECT_NE(svg.find("±"), std::string::npos);
+        for (const char* red_green : {"#d62728", "#2ca02c", "#1f77b4"})
+            EXPECT_EQ(svg.find(red_green), std::string::npos) << red_green;
+        EXPECT_NE(svg.find("#0072b2"), std::string::npos);
+    }
+    Provenance provenance;
+    provenance.command = "compare";
+    provenance.inputs.push_back({"robot", "robots/x.yaml", std::string(64, 'a')});
+    provenance.add_option("budget", 20.0);
+    const nlohmann::ordered_json doc =
+        nlohmann::ordered_json::parse(comparison_json(provenance, result));
+    std::vector<std::string> keys;
+    for (const auto& item : doc.items()) keys.push_back(item.key());
+    ASSERT_GE(keys.size(), 4u);
+    EXPECT_EQ(
+        std::vector<std::string>(keys.begin(), keys.begin() + 4),
+        (std::vector<std::string>{"schema_version", "deltaseek", "command", "inputs"}));
+    EXPECT_EQ(doc["command"], "compare");
+    EXPECT_EQ(doc["inputs"]["files"][0]["sha256"], std::string(64, 'a'));
+    const FileSet files = comparison_files(provenance, result);
+    std::map<std::string, std::string> by_name(files.begin(), files.end());
+    ASSERT_TRUE(by_name.count("index.html"));
+    ASSERT_TRUE(by_name.count("compare.md"));
+    const std::string& md = by_name["compare.md"];
+    int svgs = 0;
+    for (const auto& [name, text] : files) {
+        if (name.size() < 4 || name.substr(name.size() - 4) != ".svg") continue;
+        ++svgs;
+        EXPECT_EQ(name.rfind("figure_", 0), 0u) << name;
+        EXPECT_NE(md.find("](" + name + ")"), std::string::npos) << name;
+        EXPECT_NE(by_name["index.html"].find(text), std::string::npos) << name;
+    }
+    EXPECT_EQ(svgs, 2);
+    EXPECT_NE(md.find("## Provenance"), std::string::npos);
+    EXPECT_NE(md.find("robot: robots/x.yaml (aaaaaaaaaaaa)"), std::string::npos) << md;
+    EXPECT_NE(md.find("budget 20"), std::string::npos) << md;
+    EXPECT_NE(by_name["index.html"].find("<h2>Provenance</h2>"), std::string::npos);
+}
+
 TEST(Compare, SameJsonAtOneAndTwoThreads) {
     const SceneBundle bundle = storey_bundle();
     const Robot robot = load_robot(default_robot_path());
@@ -50,10 +107,11 @@ TEST(Compare, SameJsonAtOneAndTwoThreads) {
     options.tie_break = TieBreak::kRandom;
     options.tie_seeds = 3;
     options.threads = 1;
-    const std::string one = comparison_json(run_comparison(bundle, robot, options));
+    const std::string one =
+        comparison_json(Provenance{}, run_comparison(bundle, robot, options));
     options.threads = 2;
     const ComparisonResult two_result = run_comparison(bundle, robot, options);
-    EXPECT_EQ(one, comparison_json(two_result));
+    EXPECT_EQ(one, comparison_json(Provenance{}, two_result));
     // The figures: a panel per distance model, four planners' bands in each; the arm
     // chart with a bar per planner and arm setting on the grid model.
     const std::string curves = comparison_curves_svg(two_result);
@@ -67,7 +125,7 @@ TEST(Compare, SameJsonAtOneAndTwoThreads) {
     const std::string arm = comparison_arm_svg(two_result);
     EXPECT_NE(arm.find("forward only (arm frozen)"), std::string::npos);
     EXPECT_NE(arm.find("data-label=\"coverage forward\""), std::string::npos);
-    EXPECT_EQ(comparison_files(two_result).size(), 5u);
+    EXPECT_EQ(comparison_files(Provenance{}, two_result).size(), 6u);
     // 2 arms x 2 distances x 4 planners x 2 seeds, one summary per setting.
     ASSERT_EQ(two_result.runs.size(), 32u);
     ASSERT_EQ(two_result.summary.size(), 16u);
@@ -88,6 +146,7 @@ TEST(Compare, SameJsonAtOneAndTwoThreads) {
         EXPECT_EQ(run.at_budget[3], run.found);
         EXPECT_NEAR(run.curve.back(), 100.0 * run.found / run.deviations, 1e-9);
     }
+    figures_and_report_folder(two_result);
 }
 
 // The runs of two seed subsets, put together block by block in seed order, summarise
@@ -125,10 +184,11 @@ TEST(Compare, SummaryOfSeedSubsetsEqualsTheWholeRun) {
                                rest.tie_runs.begin() + 4 * b + 4);
     }
     summarize_comparison(merged, 2);
-    EXPECT_EQ(comparison_json(merged), comparison_json(whole));
+    EXPECT_EQ(comparison_json(Provenance{}, merged),
+              comparison_json(Provenance{}, whole));
     EXPECT_EQ(comparison_csv(merged), comparison_csv(whole));
-    EXPECT_NE(comparison_json(first),
-              comparison_json(whole));  // one seed alone is not it
+    EXPECT_NE(comparison_json(Provenance{}, first),
+              comparison_json(Provenance{}, whole));  // one seed alone is not it
 
     merged.tie_runs.pop_back();
     EXPECT_THROW(summarize_comparison(merged, 2), std::invalid_argument);
@@ -166,9 +226,18 @@ TEST(Compare, OutFolderHoldsJsonCsvAndMarkdown) {
     EXPECT_NE(test::read_file(dir + "/compare.md").find("injected deviations"),
               std::string::npos);
     // One arm setting: the curves, no arm-vs-forward chart.
-    EXPECT_NE(test::read_file(dir + "/compare_curves.svg").find("<polyline"),
+    EXPECT_NE(test::read_file(dir + "/figure_compare_curves.svg").find("<polyline"),
               std::string::npos);
-    EXPECT_FALSE(std::filesystem::exists(dir + "/compare_arm.svg"));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/figure_compare_arm.svg"));
+    // E19: no other figure names; compare.md shows the one figure; index.html. E7: the
+    // JSON's provenance header.
+    EXPECT_FALSE(std::filesystem::exists(dir + "/compare_curves.svg"));
+    EXPECT_NE(test::read_file(dir + "/compare.md").find("](figure_compare_curves.svg)"),
+              std::string::npos);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/index.html"));
+    EXPECT_EQ(doc["command"], "compare");
+    EXPECT_TRUE(doc["deltaseek"].contains("commit"));
+    EXPECT_FALSE(doc["inputs"]["files"].empty());
 }
 
 TEST(Compare, ManifestAndScenarioGiveOneRunPerPlanner) {

@@ -4,7 +4,8 @@
 Usage: validate_json_outputs.py DELTASEEK_BINARY SCHEMA_DIR [WORK_DIR]
 
 Runs poses, envelope, sweep (both sensors and one; two --shard parts and their
-merge), paths, compare (two --shard parts and their merge too), study (stdout and
+merge), paths, compare (two --shard parts and their merge too, and compare.json of
+--out DIR), study (stdout and
 study.json of --out) and replay (a trajectory written here; stdout and replay.json of
 --out DIR) on the shipped scene, and checks each document against its
 schema, header included. Exits 1 on the first document that does not validate,
@@ -120,6 +121,12 @@ def main():
             compare_parts.append(str(part_path))
         check(store, "compare.schema.json", run(binary, ["merge", "--json", *compare_parts]),
               "deltaseek merge --json compare-1.json compare-2.json")
+        # compare --out DIR: compare.json carries the same header as --json.
+        compare_out = pathlib.Path(work) / "compare"
+        run(binary, [*compare_args, "--json", "--out", str(compare_out)])
+        check(store, "compare.schema.json",
+              json.loads((compare_out / "compare.json").read_text()),
+              "compare --out DIR: compare.json")
         # A generated storey: unreachable pairs, a study with no changes.
         storey = pathlib.Path(work) / "storey"
         subprocess.run([binary, "generate", "storey", "--seed", "1", "--out", str(storey)],
@@ -138,6 +145,14 @@ def main():
     del broken["schema_version"]
     if validator_for(store, "paths.schema.json").is_valid(broken):
         sys.exit("paths.schema.json accepts a document without schema_version")
+    # compare too: its document once had no provenance header (E7).
+    hall_b = schema_dir.parent.parent / "scenes" / "hall_b"
+    compare = run(binary, ["compare", "--json", "--manifest", str(hall_b / "nominal.yaml"),
+                           "--scenario", str(hall_b / "changes.yaml"), "--budget", "15"])
+    for key in ("deltaseek", "command", "inputs"):
+        broken = {k: v for k, v in compare.items() if k != key}
+        if validator_for(store, "compare.schema.json").is_valid(broken):
+            sys.exit(f"compare.schema.json accepts a document without {key}")
     print("ok  a document without its header is rejected")
 
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "deltaseek/build_info.h"
+#include "deltaseek/reports.h"
 #include "study/report_test_data.h"
 
 namespace deltaseek {
@@ -58,6 +60,39 @@ TEST(ReportHtml, ByteIdenticalWhenCalledTwice) {
     const test::ReportInputs in = test::report_inputs();
     EXPECT_EQ(study_html(in.result, in.bundle, in.robot),
               study_html(in.result, in.bundle, in.robot));
+}
+
+// E7: every report folder's Markdown ends with the provenance (version, commit,
+// command, input files with SHA-256 prefixes, options), and its index.html shows it.
+TEST(ReportHtml, StudyFolderCarriesTheProvenanceBlock) {
+    const test::ReportInputs in = test::report_inputs();
+    Provenance provenance;
+    provenance.command = "study";
+    provenance.inputs.push_back(
+        {"scenario", "hall|b/changes.yaml", std::string(64, 'f')});
+    provenance.add_option("spacing", 1.0);
+    provenance.add_option("room", std::vector<double>{0.0, 0.0, 4.0, 3.0});
+    const FileSet files = study_files(provenance, in.result, in.bundle, in.robot);
+    std::string md, html;
+    for (const auto& [name, text] : files) {
+        if (name == "study.md") md = text;
+        if (name == "index.html") html = text;
+    }
+    const std::string block = provenance_markdown(provenance);
+    ASSERT_FALSE(md.empty());
+    EXPECT_EQ(md.substr(md.size() - block.size()), block);
+    EXPECT_NE(block.find("- deltaseek " + build_info().version + ", commit "),
+              std::string::npos);
+    EXPECT_NE(block.find("- command: `deltaseek study`"), std::string::npos);
+    EXPECT_NE(block.find("  - scenario: hall\\|b/changes.yaml (ffffffffffff)"),
+              std::string::npos)
+        << block;
+    EXPECT_NE(block.find("- options: spacing 1, room 0 0 4 3"), std::string::npos)
+        << block;
+    EXPECT_EQ(test::markup_error(html), "");
+    EXPECT_NE(html.find("<h2>Provenance</h2>"), std::string::npos);
+    EXPECT_NE(html.find("hall|b/changes.yaml (ffffffffffff)"), std::string::npos);
+    EXPECT_EQ(html, study_html(provenance, in.result, in.bundle, in.robot));
 }
 
 }  // namespace

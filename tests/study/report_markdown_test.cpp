@@ -29,11 +29,11 @@ TEST(ReportMarkdown, TitleAndResultsSummary) {
     EXPECT_EQ(md.rfind("# deltaseek study: synthetic_hall\n", 0), 0u) << md.substr(0, 80);
     const std::string results = section(md, "## Results");
     ASSERT_FALSE(results.empty());
-    EXPECT_TRUE(
-        contains(results,
-                 "- **chassis** route: observed 2 of 4 changes (trivial 1/1, height 0/1, "
-                 "incidence 0/1, occluded 1/1); 3 stations, 1.5 m driven of the 25.0 m "
-                 "budget."))
+    EXPECT_TRUE(contains(
+        results,
+        "- **chassis** route: observed 2 of 4 changes (trivial 1/1, height 0/1, "
+        "incidence 0/1, occluded 1/1); 2 stops, 3 viewpoints, 1.5 m driven of the 25.0 m "
+        "budget."))
         << results;
     EXPECT_TRUE(contains(results, "- **wrist** route: observed 3 of 4 changes"));
     EXPECT_TRUE(contains(results, "- **both** route: observed 4 of 4 changes"));
@@ -116,7 +116,7 @@ TEST(ReportMarkdown, CapabilityPathsEnvelopeRoutesAndFigures) {
     EXPECT_TRUE(contains(envelope, "| wrist, raised | 1.0190 |"));
 
     const std::string route = section(md, "### chassis route");
-    EXPECT_TRUE(contains(route, "3 stations at 2 stops, 1.50 m driven"));
+    EXPECT_TRUE(contains(route, "2 stops, 3 viewpoints, 1.50 m driven"));
     EXPECT_TRUE(contains(route,
                          "| 1 | 1 | 1.000 | 1.000 | 0.0000 | forward | 0.00 | 0.00 | "
                          "0.350 | T1-box (chassis) |"))
@@ -127,7 +127,7 @@ TEST(ReportMarkdown, CapabilityPathsEnvelopeRoutesAndFigures) {
     EXPECT_TRUE(contains(route,
                          "| 3 | 2 | 2.500 | 1.000 | 0.0000 | forward | 0.00 | 1.50 | "
                          "0.100 | O1\\<behind\\>,rack (chassis) |"));
-    EXPECT_TRUE(contains(section(md, "### both route"), "3 stations at 3 stops"));
+    EXPECT_TRUE(contains(section(md, "### both route"), "3 stops, 3 viewpoints"));
 
     for (const char* file : {"figure_envelope.svg", "figure_pose_share.svg",
                              "figure_distance.svg", "figure_room_map.svg"}) {

@@ -156,6 +156,7 @@ struct LocalCompare {
     std::vector<int> seeds;
     std::vector<std::int64_t> seeds_of_rank;
     int ties = 0;
+    Provenance provenance;
     std::optional<ComparisonResult> result;
 };
 
@@ -174,6 +175,8 @@ void add_compare(CLI::App& app, const Rank& rank,
         CompareInputs inputs = compare_inputs(local->options);
         ComparisonOptions& comparison = inputs.comparison;
         local->ties = random_tie_orders(comparison);
+        local->provenance =
+            compare_provenance(local->options, inputs.bundle, inputs.robot, comparison);
         // With --manifest and --scenario there is one scenario: rank 0 runs it all.
         local->seeds = comparison_seeds(inputs.bundle, comparison);
         const auto shares = static_cast<std::int64_t>(local->seeds.size());
@@ -239,7 +242,7 @@ int reduce_and_print(const Rank& rank, const LocalCompare& local) {
     int status = 0;
     if (rank.index == 0) {
         try {
-            emit_comparison(local.options.json, local.options.out,
+            emit_comparison(local.options.json, local.options.out, local.provenance,
                             merged_result(local, by_rank));
         } catch (const InputError& e) {
             status = 2;

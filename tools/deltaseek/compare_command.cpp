@@ -18,42 +18,6 @@
 namespace deltaseek::cli {
 namespace {
 
-std::string joined(const std::vector<int>& seeds) {
-    std::string text;
-    for (const int seed : seeds) text += (text.empty() ? "" : ",") + std::to_string(seed);
-    return text;
-}
-
-// What changes the comparison's runs: the scene's and robot's files, hashed, and every
-// option but --threads, --out, --json and --shard (docs/compare.md).
-Provenance compare_provenance(const CompareOptions& options, const SceneBundle& bundle,
-                              const Robot& robot, const ComparisonOptions& compare) {
-    Provenance provenance = provenance_of("compare", bundle, robot);
-    provenance.add_option("source", std::string(!options.manifest.empty()    ? "manifest"
-                                                : !options.scene_dir.empty() ? "scene"
-                                                                             : "storey"));
-    if (!options.storey_seed.empty())
-        provenance.add_option("storey_seed", options.storey_seed);
-    provenance.add_option("seeds", joined(comparison_seeds(bundle, compare)));
-    provenance.add_option("density", options.density);
-    provenance.add_option("unexpected_rate", options.unexpected_rate);
-    provenance.add_option("budget", options.budget);
-    provenance.add_option("spacing", options.spacing);
-    provenance.add_option("far", options.far);
-    provenance.add_option("sensors", options.sensors);
-    provenance.add_option("arm", options.arm);
-    provenance.add_option("distance", options.distance);
-    if (options.start.empty()) {
-        provenance.add_option("start", std::string("westmost"));
-    } else {
-        provenance.add_option("start", options.start);
-    }
-    provenance.add_option("planners", options.planners);
-    provenance.add_option("tie_break", options.tie_break);
-    provenance.add_option("tie_seeds", std::int64_t{options.tie_seeds});
-    return provenance;
-}
-
 // --shard K/N: the runs of share K of the seeds, as a part file at --out FILE (or
 // stdout) for `deltaseek merge`.
 void run_shard(const CompareOptions& options, const std::string& shard,
@@ -94,8 +58,10 @@ void run(const CompareOptions& options, const std::string& shard) {
                   std::move(inputs.comparison));
         return;
     }
-    emit_comparison(options.json, options.out,
-                    run_comparison(inputs.bundle, inputs.robot, inputs.comparison));
+    emit_comparison(
+        options.json, options.out,
+        compare_provenance(options, inputs.bundle, inputs.robot, inputs.comparison),
+        run_comparison(inputs.bundle, inputs.robot, inputs.comparison));
 }
 
 void setup(CLI::App& app) {

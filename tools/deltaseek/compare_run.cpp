@@ -57,7 +57,43 @@ std::vector<std::string> split_list(const std::string& text) {
     return items;
 }
 
+std::string joined(const std::vector<int>& seeds) {
+    std::string text;
+    for (const int seed : seeds) text += (text.empty() ? "" : ",") + std::to_string(seed);
+    return text;
+}
+
 }  // namespace
+
+// What changes the comparison's runs: the scene's and robot's files, hashed, and every
+// option but --threads, --out, --json and --shard (docs/compare.md).
+Provenance compare_provenance(const CompareOptions& options, const SceneBundle& bundle,
+                              const Robot& robot, const ComparisonOptions& compare) {
+    Provenance provenance = provenance_of("compare", bundle, robot);
+    provenance.add_option("source", std::string(!options.manifest.empty()    ? "manifest"
+                                                : !options.scene_dir.empty() ? "scene"
+                                                                             : "storey"));
+    if (!options.storey_seed.empty())
+        provenance.add_option("storey_seed", options.storey_seed);
+    provenance.add_option("seeds", joined(comparison_seeds(bundle, compare)));
+    provenance.add_option("density", options.density);
+    provenance.add_option("unexpected_rate", options.unexpected_rate);
+    provenance.add_option("budget", options.budget);
+    provenance.add_option("spacing", options.spacing);
+    provenance.add_option("far", options.far);
+    provenance.add_option("sensors", options.sensors);
+    provenance.add_option("arm", options.arm);
+    provenance.add_option("distance", options.distance);
+    if (options.start.empty()) {
+        provenance.add_option("start", std::string("westmost"));
+    } else {
+        provenance.add_option("start", options.start);
+    }
+    provenance.add_option("planners", options.planners);
+    provenance.add_option("tie_break", options.tie_break);
+    provenance.add_option("tie_seeds", std::int64_t{options.tie_seeds});
+    return provenance;
+}
 
 const char* compare_description() {
     return "Every planner on every seed's sampled scenario (reference-pipeline §11): "
@@ -133,9 +169,9 @@ void add_compare_options(CLI::App& command, CompareOptions& options) {
     add_threads_option(command, options.threads);
     command.add_option(
         "--out", options.out,
-        "Write compare.json, compare.csv, compare.md, compare_curves.svg (one panel "
-        "per distance model) and compare_arm.svg (with --arm both) into this folder, "
-        "atomically");
+        "Write compare.json, compare.csv, compare.md, index.html, "
+        "figure_compare_curves.svg (one panel per distance model) and "
+        "figure_compare_arm.svg (with --arm both) into this folder, atomically");
     command.add_flag("--json", options.json, "Print the JSON instead of the table");
 }
 
@@ -205,12 +241,14 @@ CompareInputs compare_inputs(const CompareOptions& options) {
     return inputs;
 }
 
-void emit_comparison(bool json, const std::string& out, const ComparisonResult& result) {
-    const std::string text = json ? comparison_json(result) : comparison_table(result);
+void emit_comparison(bool json, const std::string& out, const Provenance& provenance,
+                     const ComparisonResult& result) {
+    const std::string text =
+        json ? comparison_json(provenance, result) : comparison_table(result);
     if (!out.empty()) {
         std::string dir = out;
         while (dir.size() > 1 && dir.back() == '/') dir.pop_back();
-        write_folder_atomically(dir, comparison_files(result));
+        write_folder_atomically(dir, comparison_files(provenance, result));
     }
     std::cout << text;
 }

@@ -47,7 +47,14 @@ struct CompareInputs {
 };
 CompareInputs compare_inputs(const CompareOptions& options);
 
-// Writes --out's folder (atomically) and prints the table, or the JSON with --json.
-void emit_comparison(bool json, const std::string& out, const ComparisonResult& result);
+// What changes the comparison's runs: the scene's and robot's files, hashed, and every
+// option but --threads, --out, --json and --shard (docs/compare.md).
+Provenance compare_provenance(const CompareOptions& options, const SceneBundle& bundle,
+                              const Robot& robot, const ComparisonOptions& compare);
+
+// Writes --out's folder (atomically) and prints the table, or the JSON with --json;
+// both JSON documents start with `provenance`.
+void emit_comparison(bool json, const std::string& out, const Provenance& provenance,
+                     const ComparisonResult& result);
 
 }  // namespace deltaseek::cli

@@ -37,8 +37,10 @@ void merge_comparison(const MergeOptions& options,
     std::vector<ComparisonPartFile> parts;
     for (std::size_t i = 0; i < texts.size(); ++i)
         parts.push_back(parse_comparison_part(options.parts[i], texts[i]));
-    emit_comparison(options.output.json, options.output.out,
-                    merge_comparison_parts(options.parts, parts));
+    // The parts share one content hash, so one provenance: the unsharded run's.
+    const ComparisonResult merged = merge_comparison_parts(options.parts, parts);
+    emit_comparison(options.output.json, options.output.out, parts.front().provenance,
+                    merged);
 }
 
 void run(const MergeOptions& options) {

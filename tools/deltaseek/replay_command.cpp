@@ -111,10 +111,11 @@ void setup(CLI::App& app) {
         ->check(positive_in_range(0.01, 1000.0));
     add_camera_option(*command, options->camera);
     add_threads_option(*command, options->threads);
-    command->add_option("--out", options->scene.out,
-                        "Write to FILE (the text, or JSON with --json), atomically; or, "
-                        "when it ends with / or is a folder, write replay.json, "
-                        "replay.md and detection_distance.svg into that folder");
+    command->add_option(
+        "--out", options->scene.out,
+        "Write to FILE (the text, or JSON with --json), atomically; or, "
+        "when it ends with / or is a folder, write replay.json, "
+        "replay.md, index.html and figure_detection_distance.svg into that folder");
     add_quiet_option(*command, options->scene.quiet);
     command->callback([options] { run(*options); });
 }

@@ -145,9 +145,9 @@ std::vector<int> comparison_seeds(const SceneBundle& bundle,
 // Random tie orders per run: options.tie_seeds with TieBreak::kRandom, else 0.
 int random_tie_orders(const ComparisonOptions& options);
 
-// Output: the §11 table (markdown), the JSON of docs/compare.md and a CSV of runs.
+// Output: the §11 table (markdown) and a CSV of runs. The JSON of docs/compare.md,
+// with its provenance header, is comparison_json() in deltaseek/comparison_report.h.
 std::string comparison_table(const ComparisonResult& result);
-std::string comparison_json(const ComparisonResult& result);
 std::string comparison_csv(const ComparisonResult& result);
 
 }  // namespace deltaseek

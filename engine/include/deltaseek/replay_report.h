@@ -24,8 +24,9 @@ std::string replay_markdown(const ReplayResult& result, const SceneBundle& bundl
 std::string replay_figure(const ReplayResult& result, const Trajectory& trajectory,
                           const ReplayOptions& options);
 
-// What `deltaseek replay --out DIR` writes: replay.json, replay.md and
-// detection_distance.svg.
+// What `deltaseek replay --out DIR` writes: replay.json, replay.md (the report, the
+// figure and the provenance block), index.html (replay.md as a page, the figure
+// inline) and figure_detection_distance.svg.
 FileSet replay_files(const Provenance& provenance, const ReplayResult& result,
                      const SceneBundle& bundle, const Trajectory& trajectory,
                      const ReplayOptions& options);

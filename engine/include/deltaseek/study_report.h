@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "deltaseek/provenance.h"
+#include "deltaseek/report_page.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/scene_bundle.h"
 #include "deltaseek/study.h"
@@ -18,14 +20,6 @@ namespace deltaseek {
 // pieces (no capability sweep, fewer configurations) are reported as absent rather
 // than failing. Thread-safe: nothing is shared.
 
-// One SVG figure: file name inside the output folder ("figure_envelope.svg"), the
-// human title, and the complete SVG document.
-struct Figure {
-    std::string file_name;
-    std::string title;
-    std::string svg;
-};
-
 // study.md: a short self-contained report in GitHub-flavoured Markdown: results
 // summary (observed changes per configuration and class; each miss called a
 // capability limit or a routing outcome with its admissible pose counts), a table
@@ -34,11 +28,17 @@ struct Figure {
 // figures (![title](figure_*.svg)).
 std::string study_markdown(const StudyResult& result, const SceneBundle& bundle,
                            const Robot& robot);
+// study.md as `study --out` writes it: the report above, then provenance_markdown().
+std::string study_markdown(const Provenance& provenance, const StudyResult& result,
+                           const SceneBundle& bundle, const Robot& robot);
 
-// index.html: the content of study.md as one self-contained HTML5 page, the four
-// figures embedded as inline SVG; no external assets, no JavaScript.
+// index.html: the content of study.md as one self-contained HTML5 page
+// (report_html()), the four figures embedded as inline SVG.
 std::string study_html(const StudyResult& result, const SceneBundle& bundle,
                        const Robot& robot);
+// index.html as `study --out` writes it: the study.md with its provenance block.
+std::string study_html(const Provenance& provenance, const StudyResult& result,
+                       const SceneBundle& bundle, const Robot& robot);
 
 // study.csv: a header, then one row per configuration x change (configurations in
 // result order, changes in scenario order): configuration, deviation, class, type,

@@ -4,8 +4,6 @@
 #include <set>
 #include <sstream>
 
-#include <nlohmann/json.hpp>
-
 #include "deltaseek/comparison.h"
 #include "io/rounded.h"
 
@@ -66,55 +64,6 @@ std::string comparison_table(const ComparisonResult& result) {
         out << " |\n";
     }
     return out.str();
-}
-
-std::string comparison_json(const ComparisonResult& result) {
-    using json = nlohmann::ordered_json;
-    json doc;
-    doc["schema_version"] = 1;
-    doc["scene"] = result.scene;
-    doc["seeds"] = result.seeds;
-    doc["budget"] = result.budget;
-    json runs = json::array();
-    for (const ComparisonRun& run : result.runs) {
-        json r;
-        r["planner"] = run.planner;
-        r["arm"] = to_string(run.arm);
-        r["distance"] = to_string(run.distance);
-        r["seed"] = run.seed;
-        r["spent"] = rounded(run.spent, 6);
-        r["found"] = run.found;
-        r["deviations"] = run.deviations;
-        json at = json::object();
-        for (int k = 0; k < 4; ++k) at[kShareKeys[k]] = run.at_budget[k];
-        r["at_budget"] = at;
-        runs.push_back(std::move(r));
-    }
-    doc["runs"] = std::move(runs);
-    json summary = json::array();
-    for (const ComparisonSummary& s : result.summary) {
-        json entry;
-        entry["planner"] = s.planner;
-        entry["arm"] = to_string(s.arm);
-        entry["distance"] = to_string(s.distance);
-        entry["final_mean"] = rounded(s.final_mean, 2);
-        entry["final_sd"] = rounded(s.final_sd, 2);
-        json curve = json::array();
-        for (std::size_t g = 0; g < s.grid.size(); ++g) {
-            curve.push_back(
-                json::array({rounded(s.grid[g], 6), rounded(s.curve_mean[g], 6),
-                             rounded(s.curve_sd[g], 6)}));
-        }
-        entry["curve"] = std::move(curve);
-        if (s.tie_spread) {
-            entry["tie_spread"] = {{"min", rounded(s.tie_spread->min, 2)},
-                                   {"median", rounded(s.tie_spread->median, 2)},
-                                   {"max", rounded(s.tie_spread->max, 2)}};
-        }
-        summary.push_back(std::move(entry));
-    }
-    doc["summary"] = std::move(summary);
-    return doc.dump(2) + "\n";
 }
 
 std::string comparison_csv(const ComparisonResult& result) {

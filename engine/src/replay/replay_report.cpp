@@ -1,8 +1,10 @@
 #include <cctype>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "deltaseek/replay_report.h"
+#include "deltaseek/report_page.h"
 #include "study/text_cells.h"
 
 namespace deltaseek {
@@ -73,11 +75,19 @@ std::string replay_markdown(const ReplayResult& result, const SceneBundle& bundl
 FileSet replay_files(const Provenance& provenance, const ReplayResult& result,
                      const SceneBundle& bundle, const Trajectory& trajectory,
                      const ReplayOptions& options) {
-    return {
-        {"replay.json", replay_json(provenance, result)},
-        {"replay.md", replay_markdown(result, bundle, trajectory, options) +
-                          "\n![Detections against distance](detection_distance.svg)\n"},
-        {"detection_distance.svg", replay_figure(result, trajectory, options)}};
+    std::vector<Figure> figures{{"figure_detection_distance.svg",
+                                 "Detections against distance",
+                                 replay_figure(result, trajectory, options)}};
+    const std::string markdown = replay_markdown(result, bundle, trajectory, options) +
+                                 "\n![" + figures[0].title + "](" + figures[0].file_name +
+                                 ")\n\n" + provenance_markdown(provenance);
+    FileSet files{{"replay.json", replay_json(provenance, result)},
+                  {"replay.md", markdown},
+                  {"index.html", report_html("deltaseek replay: " + result.trajectory_id,
+                                             markdown, figures)}};
+    for (Figure& figure : figures)
+        files.emplace_back(figure.file_name, std::move(figure.svg));
+    return files;
 }
 
 }  // namespace deltaseek

@@ -235,19 +235,39 @@ std::vector<Figure> study_figures(const StudyResult& result, const SceneBundle& 
         distance_figure(result, bundle, robot), room_map_figure(result, bundle, robot)};
 }
 
-std::string study_html(const StudyResult& result, const SceneBundle& bundle,
-                       const Robot& robot) {
-    const std::vector<Figure> figures = study_figures(result, bundle, robot);
-    const std::string scene = result.scene_name.empty() ? bundle.name : result.scene_name;
+std::string report_html(std::string_view title, const std::string& markdown,
+                        const std::vector<Figure>& figures) {
     std::string out =
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
-        "<title>deltaseek study: " +
-        html_escape(scene) + "</title>\n<style>\n" + kStyle +
+        "<title>" +
+        html_escape(title) + "</title>\n<style>\n" + kStyle +
         "</style>\n</head>\n<body>\n<main>\n";
-    out += markdown_to_html(study_markdown(result, bundle, robot), figures);
+    out += markdown_to_html(markdown, figures);
     out += "</main>\n</body>\n</html>\n";
     return out;
+}
+
+namespace {
+
+std::string study_title(const StudyResult& result, const SceneBundle& bundle) {
+    return "deltaseek study: " +
+           (result.scene_name.empty() ? bundle.name : result.scene_name);
+}
+
+}  // namespace
+
+std::string study_html(const StudyResult& result, const SceneBundle& bundle,
+                       const Robot& robot) {
+    return report_html(study_title(result, bundle), study_markdown(result, bundle, robot),
+                       study_figures(result, bundle, robot));
+}
+
+std::string study_html(const Provenance& provenance, const StudyResult& result,
+                       const SceneBundle& bundle, const Robot& robot) {
+    return report_html(study_title(result, bundle),
+                       study_markdown(provenance, result, bundle, robot),
+                       study_figures(result, bundle, robot));
 }
 
 }  // namespace deltaseek

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "deltaseek/build_info.h"
+#include "deltaseek/comparison_report.h"
 #include "deltaseek/pose.h"
 #include "deltaseek/replay_report.h"
 #include "study/json_numbers.h"
@@ -398,6 +399,57 @@ std::string replay_json(const Provenance& provenance, const ReplayResult& result
     doc["poses_scored"] = {{"wrist", result.wrist_poses},
                            {"chassis", result.chassis_poses}};
     doc["snapped_bases"] = result.snapped_bases;
+    return document(provenance, doc);
+}
+
+// The comparison's document (docs/schemas/compare.schema.json): the provenance
+// header, then the body compare printed before it had one, key for key.
+std::string comparison_json(const Provenance& provenance,
+                            const ComparisonResult& result) {
+    static constexpr const char* kShareKeys[4] = {"25%", "50%", "75%", "100%"};
+    json doc;
+    doc["scene"] = result.scene;
+    doc["seeds"] = result.seeds;
+    doc["budget"] = result.budget;
+    json runs = json::array();
+    for (const ComparisonRun& run : result.runs) {
+        json r;
+        r["planner"] = run.planner;
+        r["arm"] = to_string(run.arm);
+        r["distance"] = to_string(run.distance);
+        r["seed"] = run.seed;
+        r["spent"] = rounded(run.spent, 6);
+        r["found"] = run.found;
+        r["deviations"] = run.deviations;
+        json at = json::object();
+        for (int k = 0; k < 4; ++k) at[kShareKeys[k]] = run.at_budget[k];
+        r["at_budget"] = at;
+        runs.push_back(std::move(r));
+    }
+    doc["runs"] = std::move(runs);
+    json summary = json::array();
+    for (const ComparisonSummary& s : result.summary) {
+        json entry;
+        entry["planner"] = s.planner;
+        entry["arm"] = to_string(s.arm);
+        entry["distance"] = to_string(s.distance);
+        entry["final_mean"] = rounded(s.final_mean, 2);
+        entry["final_sd"] = rounded(s.final_sd, 2);
+        json curve = json::array();
+        for (std::size_t g = 0; g < s.grid.size(); ++g) {
+            curve.push_back(
+                json::array({rounded(s.grid[g], 6), rounded(s.curve_mean[g], 6),
+                             rounded(s.curve_sd[g], 6)}));
+        }
+        entry["curve"] = std::move(curve);
+        if (s.tie_spread) {
+            entry["tie_spread"] = {{"min", rounded(s.tie_spread->min, 2)},
+                                   {"median", rounded(s.tie_spread->median, 2)},
+                                   {"max", rounded(s.tie_spread->max, 2)}};
+        }
+        summary.push_back(std::move(entry));
+    }
+    doc["summary"] = std::move(summary);
     return document(provenance, doc);
 }
 

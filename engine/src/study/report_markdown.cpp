@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "deltaseek/study_report.h"
+#include "study/route_stops.h"
 #include "study/sensing_comparison.h"
 #include "text_cells.h"
 
@@ -159,7 +160,7 @@ void results_section(std::string& out, const StudyResult& result) {
         out += "- **" + name + "** route: observed " + std::to_string(r.detected) +
                " of " + std::to_string(r.outcomes.size()) + " changes";
         if (!r.outcomes.empty()) out += " (" + class_tally(r.outcomes) + ")";
-        out += "; " + std::to_string(r.route.stations.size()) + " stations, " +
+        out += "; " + stops_and_viewpoints(result, r.route) + ", " +
                fixed(r.route.budget_used, 1) + " m driven";
         if (result.budget > 0.0)
             out += " of the " + fixed(result.budget, 1) + " m budget";
@@ -346,23 +347,14 @@ void envelope_section(std::string& out, const StudyResult& result) {
            fixed(1000.0 * e.numeric_max_error, 2) + " mm.\n\n";
 }
 
-std::optional<Eigen::Vector2d> station_xy(const StudyResult& result,
-                                          const RouteStation& station) {
-    if (station.viewpoint < 0 ||
-        station.viewpoint >= static_cast<int>(result.poses.viewpoints.size())) {
-        return std::nullopt;
-    }
-    const int b = result.poses.viewpoints[station.viewpoint].base_pose;
-    if (b < 0 || b >= static_cast<int>(result.poses.candidates.base_pose_count()))
-        return std::nullopt;
-    return result.poses.candidates.base_pose(b).xy;
-}
-
 void routes_section(std::string& out, const StudyResult& result, const Robot& robot) {
     out += "## Routes\n\n";
-    out += "Greedy open-loop routes planned on the nominal model from the start (" +
-           fixed(result.start.x(), 3) + ", " + fixed(result.start.y(), 3) +
-           "); cumulative distances count from the first station.\n\n";
+    out +=
+        "Greedy open-loop routes planned on the nominal model from the start (" +
+        fixed(result.start.x(), 3) + ", " + fixed(result.start.y(), 3) +
+        "); cumulative distances count from the first station. A stop is a base position "
+        "where the robot halts; a station (viewpoint) is one camera pose, a heading and "
+        "arm posture, taken there.\n\n";
     for (const ConfigurationResult& r : result.configurations) {
         out += "### " + std::string(to_string(r.configuration)) + " route\n\n";
         // Stops: runs of stations at one base position, as numbered on the room map.
@@ -378,8 +370,8 @@ void routes_section(std::string& out, const StudyResult& result, const Robot& ro
             }
             stop_of[s] = stops;
         }
-        out += std::to_string(r.route.stations.size()) + " stations at " +
-               std::to_string(stops) + " stops, " + fixed(r.route.budget_used, 2) +
+        out += stops_and_viewpoints(result, r.route) + ", " +
+               fixed(r.route.budget_used, 2) +
                " m driven (the drive from the start included)";
         if (!r.route.unreachable_viewpoints.empty()) {
             out += "; " + std::to_string(r.route.unreachable_viewpoints.size()) +
@@ -447,8 +439,8 @@ void continuous_section(std::string& out, const StudyResult& result) {
            "station. The paper states that continuous sensing recovers one "
            "incidence-class change and leaves the height result unchanged.\n\n";
     out +=
-        "| configuration | samples | stations | continuous | incidence | height | the "
-        "paper's statement |\n|---|---|---|---|---|---|---|\n";
+        "| configuration | samples | stations only | along the path | incidence | height "
+        "| the paper's statement |\n|---|---|---|---|---|---|---|\n";
     for (const SensingComparison& c : comparisons) {
         out += "| " + std::string(to_string(c.configuration)) + " | " +
                std::to_string(c.samples) + " | " + std::to_string(c.stations) + " | " +
@@ -457,7 +449,7 @@ void continuous_section(std::string& out, const StudyResult& result) {
                signed_count(c.gained("height")) + " | " + to_string(c.verdict()) + " |\n";
     }
     out +=
-        "\n| configuration | change | class | stations (m) | continuous (m) |\n"
+        "\n| configuration | change | class | stations only (m) | along the path (m) |\n"
         "|---|---|---|---|---|\n";
     for (const SensingComparison& c : comparisons) {
         const ConfigurationResult* r = find_configuration(result, c.configuration);
@@ -518,6 +510,17 @@ std::string study_markdown(const StudyResult& result, const SceneBundle& bundle,
     paths_section(out, result);
     routes_section(out, result, robot);
     return out;
+}
+
+}  // namespace deltaseek
+
+namespace deltaseek {
+
+std::string study_markdown(const Provenance& provenance, const StudyResult& result,
+                           const SceneBundle& bundle, const Robot& robot) {
+    std::string out = study_markdown(result, bundle, robot);
+    while (out.size() >= 2 && out.compare(out.size() - 2, 2, "\n\n") == 0) out.pop_back();
+    return out + "\n" + provenance_markdown(provenance);
 }
 
 }  // namespace deltaseek

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "deltaseek/reports.h"
+#include "study/route_stops.h"
 #include "study/sensing_comparison.h"
 
 namespace deltaseek {
@@ -49,10 +50,12 @@ std::string continuous_summary(const StudyResult& study, const SceneBundle& bund
         study.continuous.sample_step,
         study.continuous.turn_step * 180.0 / std::numbers::pi);
     for (const SensingComparison& c : comparisons) {
-        std::string line =
-            format("  %-7s observes %d of %zu (stations %d; %d samples); by class:",
-                   to_string(c.configuration), c.continuous,
-                   bundle.scenario.changes.size(), c.stations, c.samples);
+        std::string line = format(
+            "  %-8s stations only %d of %zu; along the path %d of %zu (%d "
+            "samples); by class along the path (gain over stations only):",
+            (std::string(to_string(c.configuration)) + ":").c_str(), c.stations,
+            bundle.scenario.changes.size(), c.continuous, bundle.scenario.changes.size(),
+            c.samples);
         for (const ClassComparison& k : c.classes) {
             line += format(" %s %d/%d (%+d)", k.name.c_str(), k.continuous, k.changes,
                            k.continuous - k.stations);
@@ -111,10 +114,10 @@ std::string study_summary(const StudyResult& study, const SceneBundle& bundle) {
             per_class[key].first += o.detected ? 1 : 0;
         }
         text += format(
-            "\n%s route: observes %d of %zu (%zu stations, %.2f m driven of the %.1f m "
-            "budget)\n",
-            name, r.detected, r.outcomes.size(), r.route.stations.size(),
-            r.route.budget_used, study.budget);
+            "\n%s route: observes %d of %zu (%s, %.2f m driven of the %.1f m budget)\n",
+            name, r.detected, r.outcomes.size(),
+            stops_and_viewpoints(study, r.route).c_str(), r.route.budget_used,
+            study.budget);
         std::string line = "  by class:";
         for (const std::string& c : classes) {
             line +=

@@ -192,15 +192,24 @@ std::string Document::str() const {
     return body_ + "</svg>\n";
 }
 
-double text_width(std::string_view text, double size) {
+double text_width(std::string_view text, double size, bool bold) {
     int characters = 0;
     for (const char c : text) {
         if ((static_cast<unsigned char>(c) & 0xC0) != 0x80) ++characters;
     }
-    return 0.6 * size * characters;
+    return (bold ? 0.66 : 0.6) * size * characters;
+}
+
+double text_width(std::string_view text, double size) {
+    return text_width(text, size, false);
 }
 
 std::vector<std::string> wrap(std::string_view text, double width, double size) {
+    return wrap(text, width, size, false);
+}
+
+std::vector<std::string> wrap(std::string_view text, double width, double size,
+                              bool bold) {
     std::vector<std::string> lines;
     std::string current;
     std::size_t begin = 0;
@@ -212,7 +221,7 @@ std::vector<std::string> wrap(std::string_view text, double width, double size) 
         if (word.empty()) continue;
         const std::string candidate =
             current.empty() ? std::string(word) : current + " " + std::string(word);
-        if (!current.empty() && text_width(candidate, size) > width) {
+        if (!current.empty() && text_width(candidate, size, bold) > width) {
             lines.push_back(current);
             current = std::string(word);
         } else {
@@ -319,6 +328,9 @@ std::string class_colour(std::string_view observability_class) {
     if (observability_class == "height") return "#e69f00";
     if (observability_class == "incidence") return "#cc79a7";
     if (observability_class == "occluded") return "#56b4e9";
+    // Not the nominal model's greys: a change without a class still stands out.
+    if (observability_class.empty() || observability_class == "unclassified")
+        return "#f0e442";
     return "#999999";
 }
 

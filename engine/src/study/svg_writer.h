@@ -82,10 +82,15 @@ class Document {
 // (DejaVu Sans averages about 0.55): generous, so labels laid out with it do not
 // overlap. UTF-8 aware.
 double text_width(std::string_view text, double size);
+// The same for bold text, at 0.66 em per character (DejaVu Sans Bold runs about 10 %
+// wider than the regular face).
+double text_width(std::string_view text, double size, bool bold);
 
 // `text` broken at spaces into lines of at most `width` px (text_width); a word
 // longer than that gets a line of its own.
 std::vector<std::string> wrap(std::string_view text, double width, double size);
+std::vector<std::string> wrap(std::string_view text, double width, double size,
+                              bool bold);
 
 // Draws `lines` with their first baseline at y, `line_height` apart; returns the
 // baseline after the last one.
@@ -123,7 +128,8 @@ double legend(Document& doc, double x, double y, double width, std::string_view 
 double legend_height(std::string_view heading, std::size_t entries);
 
 // Colours shared by the figures: observability classes and route configurations.
-// Unknown names get grey.
+// A change without a class ("" or "unclassified") gets Okabe-Ito yellow, unlike any
+// nominal element; other unknown names get grey.
 std::string class_colour(std::string_view observability_class);
 std::string configuration_colour(std::string_view configuration);
 
