@@ -112,9 +112,10 @@ TEST(ReportFigures, DistanceBarsMissesAndMedians) {
 TEST(ReportFigures, RoomMapElementsChangesAndRoutes) {
     const test::ReportInputs in = test::report_inputs();
     const std::string svg = room_map_figure(in.result, in.bundle, in.robot).svg;
-    // 7 nominal footprints, T1, H1 and the displaced window filled, the window's and
-    // the missing box's vacated outlines, two arrow heads.
-    EXPECT_EQ(count_of(svg, "<polygon"), 7 + 3 + 2 + 2);
+    // 5 nominal footprints (the slab and the ceiling are left out), T1, H1 and the
+    // displaced window filled, the window's and the missing box's vacated outlines, two
+    // arrow heads.
+    EXPECT_EQ(count_of(svg, "<polygon"), 5 + 3 + 2 + 2);
     EXPECT_EQ(count_of(svg, "<polyline"), 3);  // one route per configuration
     // 4 candidate positions, 2 + 2 + 2 distinct stop positions, the start, 2 legend dots.
     EXPECT_EQ(count_of(svg, "<circle"), 4 + 6 + 1 + 2);
@@ -131,11 +132,12 @@ TEST(ReportFigures, RoomMapElementsChangesAndRoutes) {
     EXPECT_FALSE(contains(group("chassis route"), ">3</text>"));
     EXPECT_TRUE(contains(svg, ">start</text>"));
     EXPECT_TRUE(contains(svg, ">Routes</text>"));
-    EXPECT_TRUE(contains(svg, "chassis route: 3 stations, 1.5 m, 2/4 seen"));
-    EXPECT_TRUE(contains(svg, ">O1&lt;behind&gt;,rack (missing)</text>"));
+    EXPECT_TRUE(contains(svg, "chassis: 2 stops, 3 viewpoints, 1.5 m, 2/4 seen"));
+    EXPECT_TRUE(contains(svg, ">#4: O1&lt;behind&gt;,rack (missing)</text>"));
     EXPECT_TRUE(contains(svg, ">x (m)</text>"));
     EXPECT_TRUE(contains(svg, ">y (m)</text>"));
-    EXPECT_TRUE(contains(svg, "stroke-dasharray=\"2 3\""));  // slab and ceiling outlines
+    // D21: no slab or ceiling outline crossing the room.
+    EXPECT_FALSE(contains(svg, "stroke-dasharray=\"2 3\""));
 }
 
 TEST(ReportFigures, RoomMapHasEqualAspect) {
