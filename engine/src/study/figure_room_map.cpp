@@ -3,6 +3,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "deltaseek/study_report.h"
@@ -99,6 +100,33 @@ struct LabelBox {
 LabelBox label_box(double x, double y, const std::string& text) {
     return {x, y - 0.8 * kLabelSize, x + svg::text_width(text, kLabelSize, true),
             y + 0.25 * kLabelSize};
+}
+
+// Where the line through `at` along axis `axis` (0: x, 1: y) enters and leaves the
+// convex polygon `box`: the lowest and highest coordinate; `at` itself when it misses.
+std::pair<double, double> crossing(const std::vector<Point>& box, const Point& at,
+                                   int axis) {
+    const int other = 1 - axis;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (std::size_t k = 0; k < box.size(); ++k) {
+        const Point& p = box[k];
+        const Point& q = box[(k + 1) % box.size()];
+        const double d = q[other] - p[other];
+        if (std::abs(d) < 1e-12) {
+            if (std::abs(p[other] - at[other]) < 1e-9) {
+                lo = std::min({lo, p[axis], q[axis]});
+                hi = std::max({hi, p[axis], q[axis]});
+            }
+            continue;
+        }
+        const double t = (at[other] - p[other]) / d;
+        if (t < 0.0 || t > 1.0) continue;
+        const double v = p[axis] + t * (q[axis] - p[axis]);
+        lo = std::min(lo, v);
+        hi = std::max(hi, v);
+    }
+    if (!(lo <= hi)) return {at[axis], at[axis]};
+    return {lo, hi};
 }
 
 struct ChangeShapes {
@@ -517,6 +545,14 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
     {
         const Point q = to_px(result.start);
         taken.push_back({q.x() - 48.0, q.y() - 10.0, q.x() + 8.0, q.y() + 8.0});
+        for (const ConfigurationResult& r : result.configurations) {
+            for (const RouteStation& station : r.route.stations) {
+                const std::optional<Point> xy = station_xy(result, station);
+                if (!xy) continue;
+                const Point p = to_px(*xy);
+                taken.push_back({p.x() - 6.0, p.y() - 6.0, p.x() + 6.0, p.y() + 6.0});
+            }
+        }
     }
     const LabelBox map_box{kMapLeft + 2.0, kMapTop + 2.0, kMapLeft + map_width - 2.0,
                            kMapTop + map_height - 2.0};
@@ -534,23 +570,41 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
             min_y = std::min(min_y, p.y());
             max_y = std::max(max_y, p.y());
         }
-        // An outline's label sits on its top-left corner, not in the middle of the plan.
+        // An outline's label sits at a corner or an edge's middle of the outline itself
+        // (the topmost first), not in the middle of the plan.
+        std::vector<Point> on_outline;
+        if (a.outline) {
+            on_outline = a.box;
+            std::sort(on_outline.begin(), on_outline.end(),
+                      [](const Point& p, const Point& q) {
+                          return p.y() != q.y() ? p.y() < q.y() : p.x() < q.x();
+                      });
+            for (std::size_t k = 0; k < a.box.size(); ++k)
+                on_outline.push_back(0.5 * (a.box[k] + a.box[(k + 1) % a.box.size()]));
+        }
         const Point centre = a.outline
-                                 ? Point(min_x + 4.0, min_y + 4.0)
+                                 ? on_outline.front()
                                  : Point(0.5 * (min_x + max_x), 0.5 * (min_y + max_y));
         const double cy = centre.y() + 4.0;
         std::vector<std::pair<Point, bool>> spots;  // baseline start, needs a leader
         if (a.outline) {
-            spots.push_back({Point(min_x + 4.0, min_y + 14.0), false});
-            spots.push_back({Point(max_x - 4.0 - w, min_y + 14.0), false});
-            spots.push_back({Point(min_x + 4.0, max_y - 4.0), false});
+            for (const Point& p : on_outline) {
+                spots.push_back({Point(p.x() + 4.0, p.y() + 14.0), false});
+                spots.push_back({Point(p.x() - 4.0 - w, p.y() + 14.0), false});
+                spots.push_back({Point(p.x() + 4.0, p.y() - 4.0), false});
+                spots.push_back({Point(p.x() - 4.0 - w, p.y() - 4.0), false});
+            }
         } else {
+            // Beside the box where it is, through its centre: a long diagonal box's
+            // bounding box would put the label far from the box itself.
+            const auto [xl, xr] = crossing(a.box, centre, 0);
+            const auto [yt, yb] = crossing(a.box, centre, 1);
             const bool left_first = 0.5 * (min_x + max_x) > kMapLeft + 0.55 * map_width;
-            const Point right(max_x + 4.0, cy), left(min_x - 4.0 - w, cy);
+            const Point right(xr + 4.0, cy), left(xl - 4.0 - w, cy);
             spots.push_back({left_first ? left : right, false});
             spots.push_back({left_first ? right : left, false});
-            spots.push_back({Point(centre.x() - w / 2.0, min_y - 4.0), false});
-            spots.push_back({Point(centre.x() - w / 2.0, max_y + 12.0), false});
+            spots.push_back({Point(centre.x() - w / 2.0, yt - 4.0), false});
+            spots.push_back({Point(centre.x() - w / 2.0, yb + 12.0), false});
         }
         for (int ring = 1; ring <= 12; ++ring) {
             const double r = 14.0 * ring;
