@@ -56,9 +56,21 @@ void run(const EnvelopeOptions& options) {
     if (report.ceiling) {
         appendf(text, "ceiling     %.4f m (lowest underside of the ceiling elements)\n",
                 z(*report.ceiling));
-        appendf(text,
-                "wrist-only band %.4f m between the chassis reach and the ceiling\n",
-                z(*report.band));
+        if (*report.band > 0.0) {
+            appendf(text,
+                    "wrist-only band %.4f m between the chassis reach and the ceiling\n",
+                    z(*report.band));
+        } else if (report.chassis.reach >= *report.ceiling) {
+            appendf(text,
+                    "no wrist-only band: the chassis camera already reaches the "
+                    "ceiling (%.4f m), as the wrist does\n",
+                    z(report.chassis.reach));
+        } else {
+            appendf(text,
+                    "no wrist-only band: the chassis camera reaches higher (%.4f m) "
+                    "than the wrist (%.4f m)\n",
+                    z(report.chassis.reach), z(report.wrist_reach));
+        }
     }
     for (const HeightChange& h : report.height_changes) {
         appendf(text, "change %-20s bottom %.4f m, %.1f mm %s the chassis reach\n",

@@ -33,10 +33,16 @@ struct EnvelopeReport {
     CameraEnvelope chassis;
     std::vector<CameraEnvelope> wrist;  // one per posture
     double wrist_reach = 0.0;           // max over postures
-    std::optional<double> band;         // ceiling - chassis reach: seen by the wrist only
-    double numeric_max_error = 0.0;     // max |reach - numeric_reach|
+    // The heights only the wrist sees: min(ceiling, wrist reach) - chassis reach, 0 when
+    // the chassis reaches as high (or both reach the ceiling); nullopt without ceiling.
+    std::optional<double> band;
+    double numeric_max_error = 0.0;  // max |reach - numeric_reach|
     std::vector<HeightChange> height_changes;
 };
+
+// Which camera sees higher below the ceiling: "wrist", "chassis", or "equal" (both
+// reach the ceiling, or the same height). Reaches are capped at the ceiling, if any.
+const char* higher_reach(const EnvelopeReport& report);
 
 // Closed-form vertical reach of a camera at height h, pitched down by p, with the
 // half-angle tangent t of its vertical image extent.

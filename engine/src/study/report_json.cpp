@@ -105,6 +105,7 @@ json envelope_entry(const EnvelopeReport& report) {
     doc["wrist"] = std::move(wrist);
     doc["wrist_reach"] = rounded(report.wrist_reach, 4);
     doc["band"] = report.band ? json(rounded(*report.band, 4)) : json(nullptr);
+    doc["higher_reach"] = higher_reach(report);
     doc["numeric_max_error"] = rounded(report.numeric_max_error, 6);
     json changes = json::array();
     for (const HeightChange& h : report.height_changes) {

@@ -58,6 +58,14 @@ double closed_form_reach(double height, double pitch, double tan_half, double fa
     return height + far * (std::cos(pitch) * tan_half - std::sin(pitch));
 }
 
+const char* higher_reach(const EnvelopeReport& report) {
+    const double cap = report.ceiling.value_or(std::numeric_limits<double>::infinity());
+    const double chassis = std::min(report.chassis.reach, cap);
+    const double wrist = std::min(report.wrist_reach, cap);
+    if (std::abs(wrist - chassis) <= 1e-9) return "equal";
+    return wrist > chassis ? "wrist" : "chassis";
+}
+
 EnvelopeReport vertical_envelope(const Robot& robot, const CameraIntrinsics& camera,
                                  const Scene* nominal, const Scenario* scenario,
                                  int samples_per_edge) {
@@ -88,7 +96,11 @@ EnvelopeReport vertical_envelope(const Robot& robot, const CameraIntrinsics& cam
             report.ceiling = std::min(report.ceiling.value_or(z.bottom), z.bottom);
         }
     }
-    if (report.ceiling) report.band = *report.ceiling - report.chassis.reach;
+    if (report.ceiling) {
+        // A chassis reaching as high as the wrist (or the ceiling) leaves no band.
+        report.band = std::max(
+            0.0, std::min(*report.ceiling, report.wrist_reach) - report.chassis.reach);
+    }
     if (scenario != nullptr && nominal != nullptr) {
         for (const Change& change : scenario->changes) {
             if (change.observability_class != "height") continue;
