@@ -122,8 +122,12 @@ TEST(CliShard, OneShardIsTheWholeSweep) {
     ASSERT_EQ(merged.status, 0) << merged.err;
     EXPECT_EQ(without_seconds(merged.out), without_seconds(whole.out));
     const json part = json::parse(test::read_file(paths[0]));
-    EXPECT_EQ(part["format"], "deltaseek sweep part");
-    EXPECT_EQ(part["version"], 1);
+    // E17: a part says "schema_version", first, as every other JSON output does.
+    EXPECT_EQ(part.begin().key(), "schema_version");
+    EXPECT_EQ(part["schema_version"], 1);
+    EXPECT_EQ(part["kind"], "deltaseek sweep part");
+    EXPECT_FALSE(part.contains("format"));
+    EXPECT_FALSE(part.contains("version"));
     EXPECT_EQ(part["shard"], json({{"index", 1}, {"count", 1}}));
     ASSERT_EQ(part["embodiments"].size(), 1u);
     EXPECT_EQ(part["embodiments"][0]["sensor"], "chassis");
@@ -375,7 +379,7 @@ TEST_F(CliMergeRefuses, AnEmptyFile) {
 
 TEST_F(CliMergeRefuses, MalformedJson) {
     const std::string bad = file("bad.json");
-    write(bad, "{\n  \"format\": \"deltaseek sweep part\",\n  \"version\": 1,\n}\n");
+    write(bad, "{\n  \"schema_version\": 1,\n  \"kind\": \"deltaseek sweep part\",\n}\n");
     expect_refused(bad, bad +
                             ":4: malformed JSON at column 1: syntax error while parsing "
                             "object key - unexpected '}'; expected string literal");
@@ -384,11 +388,10 @@ TEST_F(CliMergeRefuses, MalformedJson) {
 TEST_F(CliMergeRefuses, AFileThatIsNotAPart) {
     const std::string sweep = file("sweep.json");
     ASSERT_EQ(test::run_cli(kSweep + " --json --out " + sweep).status, 0);
-    expect_refused(
-        part(1) + " " + sweep,
-        sweep +
-            ": not a sweep part (no \"format\": \"deltaseek sweep part\"; write "
-            "one with deltaseek sweep --shard K/N)");
+    expect_refused(part(1) + " " + sweep,
+                   sweep +
+                       ": not a sweep part (no \"kind\": \"deltaseek sweep part\"; write "
+                       "one with deltaseek sweep --shard K/N)");
 }
 
 TEST_F(CliMergeRefuses, AMissingField) {
@@ -412,11 +415,35 @@ TEST_F(CliMergeRefuses, ACountThatIsNotAWholeNumber) {
 
 TEST_F(CliMergeRefuses, AnotherPartVersion) {
     json doc = json::parse(test::read_file(part(2)));
-    doc["version"] = 2;
+    doc["schema_version"] = 2;
     const std::string later = file("later.json");
     write(later, doc.dump(2));
-    expect_refused(part(1) + " " + later + " " + part(3),
-                   later + ": sweep part version 2, this deltaseek reads version 1");
+    expect_refused(
+        part(1) + " " + later + " " + part(3),
+        later + ": sweep part schema_version 2, this deltaseek reads schema_version 1");
+}
+
+TEST_F(CliMergeRefuses, ButReadsAPartOfDeltaseek02) {
+    // deltaseek 0.2 wrote "format" and "version" for "kind" and "schema_version"; such a
+    // part still merges with today's parts of the same run.
+    const json doc = json::parse(test::read_file(part(2)));
+    json old;
+    for (const auto& [key, value] : doc.items()) {
+        if (key == "schema_version") {
+            old["format"] = doc["kind"];
+            old["version"] = value;
+        } else if (key != "kind") {
+            old[key] = value;
+        }
+    }
+    const std::string legacy = file("legacy.json");
+    write(legacy, old.dump(2));
+    const auto result =
+        test::run_cli("merge --json " + part(1) + " " + legacy + " " + part(3));
+    ASSERT_EQ(result.status, 0) << result.err;
+    const auto today =
+        test::run_cli("merge --json " + part(1) + " " + part(2) + " " + part(3));
+    EXPECT_EQ(result.out, today.out);
 }
 
 TEST_F(CliMergeRefuses, AnEditedOption) {
@@ -499,7 +526,8 @@ TEST(CliCompareShard, MergedPartsWriteTheUnshardedComparison) {
             }
         }
         const json part = json::parse(test::read_file(paths[0]));
-        EXPECT_EQ(part["format"], "deltaseek compare part");
+        EXPECT_EQ(part["schema_version"], 1);
+        EXPECT_EQ(part["kind"], "deltaseek compare part");
         EXPECT_EQ(part["seeds"], json({5, 6, 7}));
         EXPECT_EQ(part["ties"], 2);
     }
@@ -542,12 +570,12 @@ TEST(CliCompareShard, MergeRefusesMismatchedParts) {
     const auto mixed = test::run_cli("merge " + paths[0] + " " + sweep + " " + paths[2]);
     EXPECT_EQ(mixed.status, 2);
     EXPECT_EQ(mixed.err, sweep +
-                             ": not a compare part (no \"format\": \"deltaseek compare "
+                             ": not a compare part (no \"kind\": \"deltaseek compare "
                              "part\"; write one with deltaseek compare --shard K/N)\n");
     const auto other_way = test::run_cli("merge " + sweep + " " + paths[1]);
     EXPECT_EQ(other_way.status, 2);
     EXPECT_EQ(other_way.err, paths[1] +
-                                 ": not a sweep part (no \"format\": \"deltaseek sweep "
+                                 ": not a sweep part (no \"kind\": \"deltaseek sweep "
                                  "part\"; write one with deltaseek sweep --shard K/N)\n");
 
     // Seeds that do not follow: part 2 edited to hold part 3's seed.

@@ -57,8 +57,9 @@ SweepPartFile read_sweep_part(const std::string& path);
 std::string read_text_file(const std::string& path);
 SweepPartFile parse_sweep_part(const std::string& path, const std::string& text);
 
-// The "format" of a JSON part file, "" when it has none (InputError when it is not
-// JSON), so that `deltaseek merge` can tell the kinds of parts apart.
+// The "kind" of a JSON part file ("format" in deltaseek 0.2's), "" when it has none
+// (InputError when it is not JSON), so that `deltaseek merge` can tell the kinds of parts
+// apart.
 std::string part_format_of(const std::string& path, const std::string& text);
 
 // What the unsharded sweep would have computed.

@@ -171,8 +171,8 @@ Provenance read_provenance(const PartReader& reader, const json& doc) {
 
 json part_header_json(const char* format, int version, const PartHeader& header) {
     json doc;
-    doc["format"] = format;
-    doc["version"] = version;
+    doc["schema_version"] = version;
+    doc["kind"] = format;
     doc["shard"] = {{"index", header.share.index + 1}, {"count", header.share.count}};
     doc["content_hash"] = header.content_hash;
     doc["deltaseek"] = {{"version", header.deltaseek_version},
@@ -183,15 +183,21 @@ json part_header_json(const char* format, int version, const PartHeader& header)
 PartHeader read_part_header(const PartReader& reader, const json& doc, const char* format,
                             std::int64_t version, const std::string& kind,
                             const std::string& command) {
-    const auto found = doc.is_object() ? doc.find("format") : doc.end();
+    // "kind" and "schema_version"; the parts of deltaseek 0.2 said "format" and
+    // "version", with the same content, and are read as well.
+    const bool is_object = doc.is_object();
+    const bool legacy = is_object && !doc.contains("kind") && doc.contains("format");
+    const char* const kind_key = legacy ? "format" : "kind";
+    const char* const version_key = legacy ? "version" : "schema_version";
+    const auto found = is_object ? doc.find(kind_key) : doc.end();
     if (found == doc.end() || *found != format) {
-        reader.fail("not a " + kind + " part (no \"format\": \"" + format +
+        reader.fail("not a " + kind + " part (no \"kind\": \"" + format +
                     "\"; write one with " + command + " --shard K/N)");
     }
-    const std::int64_t read_version = reader.whole(doc, "version", "");
+    const std::int64_t read_version = reader.whole(doc, version_key, "");
     if (read_version != version) {
-        reader.fail(kind + " part version " + std::to_string(read_version) +
-                    ", this deltaseek reads version " + std::to_string(version));
+        reader.fail(kind + " part schema_version " + std::to_string(read_version) +
+                    ", this deltaseek reads schema_version " + std::to_string(version));
     }
     PartHeader head;
     const json& shard = reader.field(doc, "shard", "");

@@ -44,12 +44,14 @@ json option_json(const OptionValue& value);
 json provenance_json(const Provenance& provenance);
 Provenance read_provenance(const PartReader& reader, const json& doc);
 
-// A part file's first fields: format, version, shard (K from 1), content hash and
+// A part file's first fields: "schema_version": `version`, "kind": `format`, shard (K
+// from 1), content hash and
 // the build that wrote it (a sweep adds its backend, and each its provenance).
 json part_header_json(const char* format, int version, const PartHeader& header);
 
-// Reads them and the provenance from `doc`, which must say "format": `format` and
-// "version": `version` (the backend is the caller's); `kind` ("sweep", "compare")
+// Reads them and the provenance from `doc`, which must say "kind": `format` and
+// "schema_version": `version`, or as deltaseek 0.2 wrote, "format" and "version" (the
+// backend is the caller's); `kind` ("sweep", "compare")
 // names the part in the errors, `command` how to write one.
 PartHeader read_part_header(const PartReader& reader, const json& doc, const char* format,
                             std::int64_t version, const std::string& kind,

@@ -112,8 +112,9 @@ std::string sweep_part_json(const SweepPartFile& part) {
 std::string part_format_of(const std::string& path, const std::string& text) {
     const json doc = part_json::parse(path, text);
     if (!doc.is_object()) return "";
-    const auto format = doc.find("format");
-    return format != doc.end() && format->is_string() ? format->get<std::string>() : "";
+    auto kind = doc.find("kind");
+    if (kind == doc.end()) kind = doc.find("format");  // deltaseek 0.2's parts
+    return kind != doc.end() && kind->is_string() ? kind->get<std::string>() : "";
 }
 
 SweepPartFile parse_sweep_part(const std::string& path, const std::string& text) {
