@@ -14,7 +14,7 @@ namespace deltaseek {
 // A file a result was computed from.
 struct InputFile {
     std::string role;    // "scene", "manifest", "scenario", "robot", "mesh", "ifc", ...
-    std::string path;    // as given, or as the shipped default resolved
+    std::string path;    // provenance_path() of the file read
     std::string sha256;  // lowercase hex of the file's bytes
 };
 
@@ -37,6 +37,11 @@ struct Provenance {
 // name) and the robot's, hashed, in that order.
 Provenance provenance_of(const std::string& command, const SceneBundle& bundle,
                          const Robot& robot);
+
+// A path as provenance stores it, so that the same command run from the same place
+// in two checkouts writes the same bytes: lexically normalised; relative to the
+// working folder when given relative or when inside the working folder; else absolute.
+std::string provenance_path(const std::string& path);
 
 // SHA-256 of a file's bytes as lowercase hex; InputError when it cannot be read.
 std::string sha256_of_file(const std::string& path);

@@ -66,8 +66,20 @@ std::string sha256_of_file(const std::string& path) {
     return digest.hex();
 }
 
+std::string provenance_path(const std::string& path) {
+    namespace fs = std::filesystem;
+    const fs::path given = fs::path(path).lexically_normal();
+    if (given.is_relative()) return given.generic_string();
+    std::error_code ec;
+    const fs::path cwd = fs::current_path(ec);
+    if (ec) return given.generic_string();
+    const fs::path inside = given.lexically_relative(cwd.lexically_normal());
+    if (inside.empty() || *inside.begin() == "..") return given.generic_string();
+    return inside.generic_string();
+}
+
 void Provenance::add_file(const std::string& role, const std::string& path) {
-    inputs.push_back({role, path, sha256_of_file(path)});
+    inputs.push_back({role, provenance_path(path), sha256_of_file(path)});
 }
 
 void Provenance::add_option(const std::string& name, OptionValue value) {
