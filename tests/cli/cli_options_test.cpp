@@ -101,9 +101,10 @@ TEST(CliOptions, ParserErrorsAreOneLine) {
          "deltaseek sweep: The following argument was not expected: 1"},
         {"sweep --sensor tail", "--sensor: tail not in {chassis,wrist,both}"},
     });
+    // Bare `deltaseek` prints the usage instead (cli_conventions_test.cpp).
     const auto result = test::run_cli("");
     EXPECT_EQ(result.status, 2);
-    EXPECT_EQ(result.err, "deltaseek: A subcommand is required\n");
+    EXPECT_NE(result.out.find("Subcommands:"), std::string::npos);
     const auto missing = test::run_cli("import --out x");
     EXPECT_EQ(missing.status, 2);
     EXPECT_EQ(missing.err, "--ifc: is required\n");

@@ -1,6 +1,7 @@
-// deltaseek replay: the report's contract, --out FILE and DIR, and bad input (exit 2,
+// deltaseek replay: the report's contract, --out DIR, and bad input (exit 2,
 // one located line, nothing written).
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -65,17 +66,29 @@ TEST(CliReplay, JsonContract) {
                                                       "total_traversal_distance"}));
 }
 
-TEST(CliReplay, TextOutFileAndOutFolder) {
+TEST(CliReplay, OutIsAlwaysAReportFolder) {
+    // E6: --out DIR makes the folder even without a trailing slash, as study and
+    // compare do; the text still goes to stdout.
     const std::string trajectory = hall_b_trajectory("replay_hall_b_out.yaml");
-    const std::string file = trajectory + ".md";
-    std::filesystem::remove(file);
-    auto result = test::run_cli("replay --trajectory " + trajectory + " --out " + file);
+    const std::string folder = trajectory + ".r3";
+    std::filesystem::remove_all(folder);
+    auto result =
+        test::run_cli("replay --quiet --trajectory " + trajectory + " --out " + folder);
     ASSERT_EQ(result.status, 0) << result.err;
-    EXPECT_TRUE(result.out.empty());
-    const std::string text = test::read_file(file);
-    EXPECT_NE(text.find("# Replay of trajectory by_the_start"), std::string::npos)
-        << text;
-    EXPECT_NE(text.find("| 100% |"), std::string::npos);
+    ASSERT_TRUE(std::filesystem::is_directory(folder));
+    EXPECT_TRUE(std::filesystem::exists(folder + "/replay.md"));
+    EXPECT_TRUE(std::filesystem::exists(folder + "/replay.json"));
+    EXPECT_NE(result.out.find("# Replay of trajectory by_the_start"), std::string::npos)
+        << result.out;
+    EXPECT_NE(result.out.find("| 100% |"), std::string::npos);
+    // An existing file at DIR is refused, not overwritten.
+    const std::string file = trajectory + ".md";
+    { std::ofstream(file) << "keep\n"; }
+    result =
+        test::run_cli("replay --quiet --trajectory " + trajectory + " --out " + file);
+    EXPECT_EQ(result.status, 2) << result.err;
+    EXPECT_NE(result.err.find("not a folder"), std::string::npos) << result.err;
+    EXPECT_EQ(test::read_file(file), "keep\n");
 
     const std::string dir = trajectory + ".report/";
     std::filesystem::remove_all(dir);
@@ -154,6 +167,10 @@ TEST(CliReplay, BadInputExitsTwoAndWritesNothing) {
         {"--trajectory " + good + " --distance manhattan",
          "--distance: manhattan not in {grid,euclidean}"},
         {"--json", "--trajectory: is required"},
+        // E14: nothing to detect without a scenario.
+        {"--trajectory " + good + " --manifest " + test::hall_b_dir() + "/nominal.yaml",
+         "--scenario: replay needs changes to detect: give --scenario FILE with "
+         "--manifest, or --scene DIR whose scene.yaml names a scenario"},
     };
     for (const BadCase& c : cases) {
         const std::string out = test::write_temp_file("replay_out_probe", "") + ".json";

@@ -1,6 +1,9 @@
 // The command-line program's progress line and text helpers (header-only in tools/).
 #include "progress.h"
 
+#include <cstdio>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "text_output.h"
@@ -13,6 +16,61 @@ TEST(CliProgress, ShownOnlyOnATerminalWithoutQuiet) {
     EXPECT_FALSE(progress_wanted(true, true));
     EXPECT_FALSE(progress_wanted(false, false));
     EXPECT_FALSE(progress_wanted(true, false));
+}
+
+TEST(CliProgress, ProgressOptionForcesOrSilencesIt) {
+    // --progress always: also without a terminal (a batch log); never: as --quiet.
+    EXPECT_TRUE(progress_wanted(false, false, ProgressMode::kAlways));
+    EXPECT_TRUE(progress_wanted(false, true, ProgressMode::kAlways));
+    EXPECT_FALSE(progress_wanted(true, false, ProgressMode::kAlways));
+    EXPECT_FALSE(progress_wanted(false, true, ProgressMode::kNever));
+    EXPECT_TRUE(progress_wanted(false, true, ProgressMode::kAuto));
+    EXPECT_FALSE(progress_wanted(false, false, ProgressMode::kAuto));
+}
+
+// What a ProgressLine writes to a stream, read back.
+std::string written(std::FILE* stream) {
+    std::fflush(stream);
+    std::rewind(stream);
+    std::string text;
+    for (int c; (c = std::fgetc(stream)) != EOF;) text += static_cast<char>(c);
+    return text;
+}
+
+TEST(CliProgress, NotOnATerminalLinesAreAppendedNotRewritten) {
+    std::FILE* log = std::tmpfile();
+    ASSERT_NE(log, nullptr);
+    {
+        ProgressLine line(true, false, log);
+        line.note("study: occupancy grid", 0.0);
+        line.start("sweep chassis poses");
+        line.update(0, 1000);
+        line.update(10, 1000);              // within 10 s of the last line: not written
+        line.start("sweep chassis poses");  // the same work: nothing restarts
+        line.update(500, 1000);
+        line.update(1000, 1000);  // done is always written
+        line.clear();
+    }
+    EXPECT_EQ(written(log),
+              "study: occupancy grid (<1 s so far)\n"
+              "sweep chassis poses: 0% (0 of 1000), estimating time left\n"
+              "sweep chassis poses: 100% (1000 of 1000), done\n");
+    std::fclose(log);
+}
+
+TEST(CliProgress, OnATerminalOneLineIsRedrawnAndErased) {
+    std::FILE* tty = std::tmpfile();
+    ASSERT_NE(tty, nullptr);
+    {
+        ProgressLine line(true, true, tty);
+        line.start("paths");
+        line.update(0, 4);
+        line.update(4, 4);
+    }
+    EXPECT_EQ(written(tty),
+              "\rpaths: 0% (0 of 4), estimating time left\033[K"
+              "\rpaths: 100% (4 of 4), done\033[K\r\033[K");
+    std::fclose(tty);
 }
 
 TEST(CliProgress, DurationsReadAsAPersonWouldSayThem) {

@@ -187,6 +187,11 @@ void add_compare(CLI::App& app, const Rank& rank,
                 comparison.seeds.assign(local->seeds.begin() + mine.first,
                                         local->seeds.begin() + mine.end);
             }
+            // Rank 0 shows the progress of its own share.
+            ProgressLine progress(
+                rank.index == 0 &&
+                progress_wanted(local->options.quiet, stderr_is_terminal()));
+            show_comparison_progress(progress, comparison);
             local->result = run_comparison(inputs.bundle, inputs.robot, comparison);
         }
         job->command = kCompareJob;

@@ -1,12 +1,16 @@
 #include "cli_main.h"
 
+#include <algorithm>
 #include <exception>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <deltaseek/deltaseek.h>
 
 #include "command_registry.h"
+#include "progress.h"
 
 namespace deltaseek::cli {
 namespace {
@@ -42,6 +46,14 @@ const char* const kDescription =
     "Without scene arguments every command uses the shipped Hall B scene and the "
     "Husky A300 + UR5e robot.";
 
+// The commands of `app`, in --help order.
+std::vector<std::string> command_names(const CLI::App& app) {
+    std::vector<std::string> names;
+    for (const CLI::App* command : app.get_subcommands({}))
+        names.push_back(command->get_name());
+    return names;
+}
+
 }  // namespace
 
 // Every message the user sees is one line: line breaks inside become "; ".
@@ -61,7 +73,8 @@ std::string one_line(const std::string& message) {
 }
 
 CliResult run_commands(int argc, char** argv, const CliProgram& program) {
-    CLI::App app{program.description};
+    // The program's own name in "Usage:", not argv[0]'s path.
+    CLI::App app{program.description, program.name};
     app.require_subcommand(1);
     std::string version = version_text();
     version.pop_back();  // CLI11 ends the line itself
@@ -74,8 +87,25 @@ CliResult run_commands(int argc, char** argv, const CliProgram& program) {
         return command_line_error(name, command, e);
     });
     program.add_commands(app);
+    progress_mode() = ProgressMode::kAuto;  // until --progress says otherwise
     std::ostringstream discarded;
     std::ostream& out = program.prints_help ? std::cout : discarded;
+    // Bare `deltaseek` is a usage error that shows the usage (as git does); an unknown
+    // command is named, with the ones there are. Options before the command go to
+    // CLI11 as usual (--help, --version).
+    const std::vector<std::string> commands = command_names(app);
+    if (argc < 2) {
+        out << app.help();
+        return {2, ""};
+    }
+    if (argv[1][0] != '-' &&
+        std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+        std::string known;
+        for (const std::string& name : commands)
+            known += (known.empty() ? "" : ", ") + name;
+        return {2, program.name + ": unknown command '" + one_line(argv[1]) +
+                       "' (commands: " + known + ")"};
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

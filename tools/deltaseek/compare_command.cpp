@@ -57,7 +57,8 @@ Provenance compare_provenance(const CompareOptions& options, const SceneBundle& 
 // --shard K/N: the runs of share K of the seeds, as a part file at --out FILE (or
 // stdout) for `deltaseek merge`.
 void run_shard(const CompareOptions& options, const std::string& shard,
-               const SceneBundle& bundle, const Robot& robot, ComparisonOptions compare) {
+               const SceneBundle& bundle, const Robot& robot, ComparisonOptions compare,
+               ProgressLine& progress) {
     const Share share = shard_named(shard);
     ComparisonPartFile part;
     part.share = share;
@@ -77,6 +78,7 @@ void run_shard(const CompareOptions& options, const std::string& shard,
     compare.seeds.assign(part.seeds.begin() + range.first,
                          part.seeds.begin() + range.end);
     part.result = run_comparison(bundle, robot, compare);
+    progress.clear();
     part.result.summary.clear();
     const std::string text = comparison_part_json(part);
     if (options.out.empty()) {
@@ -89,13 +91,17 @@ void run_shard(const CompareOptions& options, const std::string& shard,
 void run(const CompareOptions& options, const std::string& shard) {
     if (!shard.empty()) shard_named(shard);  // before any loading
     CompareInputs inputs = compare_inputs(options);
+    ProgressLine progress(progress_wanted(options.quiet, stderr_is_terminal()));
+    show_comparison_progress(progress, inputs.comparison);
     if (!shard.empty()) {
         run_shard(options, shard, inputs.bundle, inputs.robot,
-                  std::move(inputs.comparison));
+                  std::move(inputs.comparison), progress);
         return;
     }
-    emit_comparison(options.json, options.out,
-                    run_comparison(inputs.bundle, inputs.robot, inputs.comparison));
+    const ComparisonResult result =
+        run_comparison(inputs.bundle, inputs.robot, inputs.comparison);
+    progress.clear();
+    emit_comparison(options.json, options.out, result);
 }
 
 void setup(CLI::App& app) {

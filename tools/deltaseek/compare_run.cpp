@@ -133,10 +133,20 @@ void add_compare_options(CLI::App& command, CompareOptions& options) {
     add_threads_option(command, options.threads);
     command.add_option(
         "--out", options.out,
-        "Write compare.json, compare.csv, compare.md, compare_curves.svg (one panel "
-        "per distance model) and compare_arm.svg (with --arm both) into this folder, "
-        "atomically");
+        "Write the report (compare.json, compare.csv, compare.md and its figures) into "
+        "folder DIR, atomically (created when missing); the table or JSON still goes "
+        "to stdout");
     command.add_flag("--json", options.json, "Print the JSON instead of the table");
+    add_progress_options(command, options.quiet);
+}
+
+void show_comparison_progress(ProgressLine& line, ComparisonOptions& comparison) {
+    if (!line.enabled()) return;
+    comparison.progress = [&line](const std::string& stage, std::int64_t done,
+                                  std::int64_t total) {
+        line.start("compare: " + stage);
+        line.update(done, total);
+    };
 }
 
 CompareInputs compare_inputs(const CompareOptions& options) {

@@ -9,6 +9,8 @@
 #include <deltaseek/deltaseek.h>
 #include <CLI/CLI.hpp>
 
+#include "progress.h"
+
 namespace deltaseek::cli {
 
 struct CompareOptions {
@@ -30,6 +32,7 @@ struct CompareOptions {
     int threads = 0;
     std::string out;
     bool json = false;
+    bool quiet = false;
 };
 
 // The command's description for --help.
@@ -46,6 +49,10 @@ struct CompareInputs {
     ComparisonOptions comparison;
 };
 CompareInputs compare_inputs(const CompareOptions& options);
+
+// Draws the comparison's stages on `line` as they go: "compare: runs: 40% (8 of 20),
+// about 3 s left".
+void show_comparison_progress(ProgressLine& line, ComparisonOptions& comparison);
 
 // Writes --out's folder (atomically) and prints the table, or the JSON with --json.
 void emit_comparison(bool json, const std::string& out, const ComparisonResult& result);

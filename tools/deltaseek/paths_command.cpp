@@ -97,7 +97,7 @@ void setup(CLI::App& app) {
         ->check(positive_in_range(0.01, 10.0));
     add_threads_option(*command, options->threads);
     add_out_file_option(*command, options->scene.out);
-    add_quiet_option(*command, options->scene.quiet);
+    add_progress_options(*command, options->scene.quiet);
     command->callback([options] { run(*options); });
 }
 

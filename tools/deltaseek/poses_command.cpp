@@ -71,7 +71,7 @@ void setup(CLI::App& app) {
     add_candidate_options(*command, *options);
     add_output_options(*command, *options);
     add_out_file_option(*command, options->out);
-    add_quiet_option(*command, options->quiet);
+    add_progress_options(*command, options->quiet);
     command->callback([options] { run(*options); });
 }
 

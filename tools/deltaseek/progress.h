@@ -1,8 +1,10 @@
 #pragma once
 
-// Progress of a long command on stderr: one line rewritten in place, shown only when
-// stderr is a terminal and --quiet is not given. Header-only so that the unit tests
-// check the formatting without the command-line program.
+// Progress of a long command on stderr. --progress auto (the default): one line
+// rewritten in place, shown only when stderr is a terminal; --progress always: also
+// into a file or pipe (a batch log), as plain lines; --progress never or --quiet: none.
+// Header-only so that the unit tests check the formatting without the command-line
+// program.
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,9 +16,22 @@
 
 namespace deltaseek::cli {
 
-// Whether to show progress: a terminal to draw on, and no --quiet.
-inline bool progress_wanted(bool quiet, bool stderr_is_terminal) {
-    return !quiet && stderr_is_terminal;
+// --progress: auto (on a terminal only), always, never.
+enum class ProgressMode { kAuto, kAlways, kNever };
+
+// The mode of this run, set by --progress (one command per run; the program resets it
+// to kAuto before parsing).
+inline ProgressMode& progress_mode() {
+    static ProgressMode mode = ProgressMode::kAuto;
+    return mode;
+}
+
+// Whether to show progress: no --quiet, and a terminal to draw on unless `mode` is
+// kAlways.
+inline bool progress_wanted(bool quiet, bool stderr_is_terminal,
+                            ProgressMode mode = progress_mode()) {
+    if (quiet || mode == ProgressMode::kNever) return false;
+    return mode == ProgressMode::kAlways || stderr_is_terminal;
 }
 
 inline bool stderr_is_terminal() { return ::isatty(STDERR_FILENO) == 1; }
@@ -56,20 +71,30 @@ inline std::string format_progress(const std::string& label, std::int64_t done,
 }
 
 // One progress line on stderr, redrawn at most ten times a second and erased when
-// done (or destroyed), so the command's own output starts on a clean line. Does
+// done (or destroyed), so the command's own output starts on a clean line. Not on a
+// terminal (`rewrite` false, --progress always) the lines are appended instead, one
+// per stage and at most one per kPlainInterval of counted work, plus "done". Does
 // nothing when disabled.
 class ProgressLine {
   public:
-    explicit ProgressLine(bool enabled)
-        : enabled_(enabled), begin_(std::chrono::steady_clock::now()) {}
+    static constexpr std::chrono::seconds kPlainInterval{10};
+
+    explicit ProgressLine(bool enabled, bool rewrite = stderr_is_terminal(),
+                          std::FILE* stream = stderr)
+        : enabled_(enabled),
+          rewrite_(rewrite),
+          stream_(stream),
+          begin_(std::chrono::steady_clock::now()) {}
     ProgressLine(const ProgressLine&) = delete;
     ProgressLine& operator=(const ProgressLine&) = delete;
     ~ProgressLine() { clear(); }
 
     bool enabled() const { return enabled_; }
 
-    // A new piece of work: its own label, and the estimate starts again.
+    // A new piece of work: its own label, and the estimate starts again. The same
+    // label again changes nothing.
     void start(std::string label) {
+        if (label == label_) return;
         label_ = std::move(label);
         begin_ = std::chrono::steady_clock::now();
         last_draw_ = {};
@@ -78,7 +103,12 @@ class ProgressLine {
     void update(std::int64_t done, std::int64_t total) {
         if (!enabled_) return;
         const auto now = std::chrono::steady_clock::now();
-        if (done < total && now - last_draw_ < std::chrono::milliseconds(100)) return;
+        const auto interval =
+            rewrite_ ? std::chrono::steady_clock::duration(std::chrono::milliseconds(100))
+                     : std::chrono::steady_clock::duration(kPlainInterval);
+        if (done < total && last_draw_ != std::chrono::steady_clock::time_point{} &&
+            now - last_draw_ < interval)
+            return;
         last_draw_ = now;
         draw(format_progress(label_, done, total,
                              std::chrono::duration<double>(now - begin_).count()));
@@ -92,19 +122,27 @@ class ProgressLine {
 
     void clear() {
         if (!enabled_ || !drawn_) return;
-        std::fputs("\r\033[K", stderr);
-        std::fflush(stderr);
+        if (rewrite_) std::fputs("\r\033[K", stream_);
+        std::fflush(stream_);
         drawn_ = false;
     }
 
   private:
     void draw(const std::string& line) {
-        std::fprintf(stderr, "\r%s\033[K", line.c_str());
-        std::fflush(stderr);
+        if (rewrite_) {
+            std::fprintf(stream_, "\r%s\033[K", line.c_str());
+        } else if (line != last_line_) {
+            std::fprintf(stream_, "%s\n", line.c_str());
+            last_line_ = line;
+        }
+        std::fflush(stream_);
         drawn_ = true;
     }
 
     bool enabled_;
+    bool rewrite_;
+    std::FILE* stream_;
+    std::string last_line_;
     bool drawn_ = false;
     std::string label_;
     std::chrono::steady_clock::time_point begin_;

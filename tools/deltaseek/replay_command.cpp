@@ -1,7 +1,6 @@
 // deltaseek replay: evaluate a trajectory of the user's (reference-pipeline §10):
 // which changes it detects, where, and the detection rate against distance driven.
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -25,14 +24,19 @@ struct ReplayCommandOptions {
     int threads = 0;
 };
 
-// --out names a folder when it ends with '/' or is an existing folder; else a file.
-bool names_folder(const std::string& out) {
-    std::error_code ec;
-    return !out.empty() && (out.back() == '/' || std::filesystem::is_directory(out, ec));
-}
+// Replay detects the scenario's changes: without one there is nothing to report.
+const char* const kNeedsChanges =
+    "replay needs changes to detect: give --scenario FILE with --manifest, or --scene "
+    "DIR whose scene.yaml names a scenario";
 
 void run(const ReplayCommandOptions& options) {
+    if (!options.scene.manifest.empty() && options.scene.scenario.empty())
+        throw InputError("--scenario", kNeedsChanges);
     const Inputs inputs = load_inputs(options.scene);
+    if (inputs.scene.scenario.changes.empty()) {
+        throw InputError(options.scene.scene_dir.empty() ? "--scenario" : "--scene",
+                         std::string(kNeedsChanges) + " (this one has no changes)");
+    }
     const Trajectory trajectory = load_trajectory(options.trajectory);
     ReplayOptions replay;
     replay.sensors = options.sensors == "chassis" ? Configuration::kChassis
@@ -64,7 +68,9 @@ void run(const ReplayCommandOptions& options) {
     const std::string text =
         options.scene.json ? replay_json(source, result)
                            : replay_markdown(result, inputs.scene, trajectory, replay);
-    if (names_folder(options.scene.out)) {
+    // --out is a report folder, as study's and compare's are (a single document goes
+    // to stdout).
+    if (!options.scene.out.empty()) {
         const FileSet files =
             replay_files(source, result, inputs.scene, trajectory, replay);
         std::string dir = options.scene.out;
@@ -77,7 +83,7 @@ void run(const ReplayCommandOptions& options) {
         std::cout << text;
         return;
     }
-    emit(options.scene, text);
+    std::cout << text;
 }
 
 void setup(CLI::App& app) {
@@ -112,9 +118,9 @@ void setup(CLI::App& app) {
     add_camera_option(*command, options->camera);
     add_threads_option(*command, options->threads);
     command->add_option("--out", options->scene.out,
-                        "Write to FILE (the text, or JSON with --json), atomically; or, "
-                        "when it ends with / or is a folder, write replay.json, "
-                        "replay.md and detection_distance.svg into that folder");
+                        "Write the report (replay.json, replay.md and its figures) into "
+                        "folder DIR, atomically (created when missing; its other files "
+                        "are left alone); the text or JSON still goes to stdout");
     add_quiet_option(*command, options->scene.quiet);
     command->callback([options] { run(*options); });
 }

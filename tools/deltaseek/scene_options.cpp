@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "option_checks.h"
+#include "progress.h"
 
 namespace deltaseek::cli {
 
@@ -91,6 +92,30 @@ void add_threads_option(CLI::App& command, int& threads) {
 void add_quiet_option(CLI::App& command, bool& quiet) {
     command.add_flag("--quiet", quiet,
                      "No progress on stderr (shown only when stderr is a terminal)");
+}
+
+void add_progress_option(CLI::App& command, CLI::Option* quiet) {
+    auto* progress =
+        command
+            .add_option_function<std::string>(
+                "--progress",
+                [](const std::string& mode) {
+                    progress_mode() = mode == "always"  ? ProgressMode::kAlways
+                                      : mode == "never" ? ProgressMode::kNever
+                                                        : ProgressMode::kAuto;
+                },
+                "Progress on stderr: auto (default: only when stderr is a terminal, one "
+                "line redrawn), always (also into a file or pipe, e.g. a batch log, as "
+                "plain lines) or never (as --quiet)")
+            ->check(CLI::IsMember({"auto", "always", "never"}));
+    if (quiet != nullptr) progress->excludes(quiet);
+}
+
+void add_progress_options(CLI::App& command, bool& quiet) {
+    add_progress_option(
+        command, command.add_flag("--quiet", quiet,
+                                  "No progress on stderr (by default shown only when "
+                                  "stderr is a terminal; see --progress)"));
 }
 
 int thread_count(int requested) {

@@ -30,6 +30,10 @@ void add_output_options(CLI::App& command, SceneOptions& options);
 void add_threads_option(CLI::App& command, int& threads);
 // --quiet: no progress on stderr.
 void add_quiet_option(CLI::App& command, bool& quiet);
+// --progress auto|always|never (progress_mode()), exclusive with `quiet` if given.
+void add_progress_option(CLI::App& command, CLI::Option* quiet);
+// --quiet into `quiet`, and --progress: for every command that shows progress.
+void add_progress_options(CLI::App& command, bool& quiet);
 // The thread count to run with: `requested` when positive, else every core.
 int thread_count(int requested);
 

@@ -189,9 +189,11 @@ void setup(CLI::App& app) {
     add_threads_option(*command, options->threads);
     add_backend_option(*command, options->backend);
     add_camera_option(*command, options->camera);
-    command->add_flag("--quiet", options->quiet,
-                      "No progress (shown only when stderr is a terminal) and no note of "
-                      "the files written, on stderr");
+    add_progress_option(
+        *command,
+        command->add_flag("--quiet", options->quiet,
+                          "No progress (by default shown only when stderr is a terminal; "
+                          "see --progress) and no note of the files written, on stderr"));
     command->callback([options] { run(*options); });
 }
 

@@ -73,7 +73,7 @@ void add_sweep_options(CLI::App& command, SweepOptions& options) {
                        "Also write the pose x change V matrix to FILE (CSV)");
     add_camera_option(command, options.camera);
     add_out_file_option(command, options.scene.out);
-    add_quiet_option(command, options.scene.quiet);
+    add_progress_options(command, options.scene.quiet);
 }
 
 SweepOutcome sweep_share(const SweepOptions& options, Share share) {

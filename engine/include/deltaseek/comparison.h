@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -61,6 +63,11 @@ struct ComparisonOptions {
     int tie_seeds = 20;  // K random tie orders with kRandom
     int threads = 1;     // the result does not depend on it
     VisibilityOptions visibility;
+    // Called as the work goes, from the caller's thread only: the stage ("pose
+    // visibility", "scenarios", "runs") and done of total in it. Does not change the
+    // result.
+    std::function<void(const std::string& stage, std::int64_t done, std::int64_t total)>
+        progress;
 };
 
 struct ComparisonRun {

@@ -164,7 +164,13 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
     // The arm settings: pose set and planner visibility on the nominal model, once.
     VisibilityOptions visibility = options.visibility;
     visibility.threads = threads;
+    // Progress from the caller's thread only (docs/architecture.md).
+    const auto report = [&](const char* stage, std::int64_t done, std::int64_t total) {
+        if (options.progress) options.progress(stage, done, total);
+    };
     std::vector<ArmModel> models;
+    const auto arm_count = static_cast<std::int64_t>(options.arms.size());
+    report("pose visibility", 0, arm_count);
     for (const ArmSetting arm : options.arms) {
         ArmModel model;
         model.arm = arm;
@@ -182,6 +188,7 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
         model.viewpoint_xy = model.poses.viewpoint_xy();
         model.viewpoint_site = viewpoint_sites(model.viewpoint_xy).viewpoint_site;
         models.push_back(std::move(model));
+        report("pose visibility", static_cast<std::int64_t>(models.size()), arm_count);
     }
     const std::vector<Eigen::Vector2d> sites =
         viewpoint_sites(models[0].viewpoint_xy).sites;  // the same for every arm
@@ -233,6 +240,8 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
     const std::vector<int> seeds = comparison_seeds(bundle, options);
     VisibilityOptions scoring = options.visibility;
     scoring.threads = 1;
+    const auto seed_count = static_cast<std::int64_t>(seeds.size());
+    report("scenarios", 0, seed_count);
     for (const int seed : seeds) {
         SeedScene scene;
         scene.seed = seed;
@@ -245,6 +254,7 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
         }
         scene.scorer = std::make_unique<ChangeScorer>(scene.bundle, scoring);
         scenes.push_back(std::move(scene));
+        report("scenarios", static_cast<std::int64_t>(scenes.size()), seed_count);
     }
     result.seeds = seeds;
 
@@ -360,6 +370,10 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
     };
 
     std::atomic<std::size_t> next{0};
+    std::atomic<std::int64_t> finished{0};
+    const auto task_count = static_cast<std::int64_t>(tasks.size());
+    const std::thread::id caller = std::this_thread::get_id();
+    report("runs", 0, task_count);
     std::exception_ptr failure;
     std::atomic<bool> failed{false};
     const auto worker = [&] {
@@ -368,6 +382,9 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
             if (i >= tasks.size() || failed.load()) return;
             try {
                 runs[i] = run_task(tasks[i]);
+                const std::int64_t done = finished.fetch_add(1) + 1;
+                if (std::this_thread::get_id() == caller)
+                    report("runs", done, task_count);
             } catch (...) {
                 if (!failed.exchange(true)) failure = std::current_exception();
                 return;
@@ -380,6 +397,7 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
     worker();
     for (std::thread& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
+    report("runs", task_count, task_count);
 
     // The runs in task order (index order only in runs[]), then what they summarise to.
     const int per_setting = static_cast<int>(scenes.size()) * (ties + 1);
