@@ -205,6 +205,56 @@ write_basic_package_version_file(${PROJECT_BINARY_DIR}/deltaseekConfigVersion.cm
 install(FILES ${PROJECT_BINARY_DIR}/deltaseekConfig.cmake
   ${PROJECT_BINARY_DIR}/deltaseekConfigVersion.cmake DESTINATION ${DELTASEEK_INSTALL_CMAKEDIR})
 
+# The JSON schemas of every output (docs/schemas) beside the data:
+# <prefix>/share/deltaseek/schemas.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/schemas/ DESTINATION ${DELTASEEK_INSTALL_DATADIR}/schemas
+  FILES_MATCHING PATTERN "*.json")
+
+# deltaseek.pc for pkg-config users (Meson, Make), beside the CMake package: the three
+# libraries and the definitions the CMake targets carry. Static libraries need their
+# link dependencies with every `pkg-config --libs`, so they are public there; a shared
+# build keeps them private (Requires.private, Libs.private).
+set(deltaseek_pc_defines "-DEIGEN_MAX_ALIGN_BYTES=16")
+if(CMAKE_SIZEOF_VOID_P EQUAL 8)
+  string(APPEND deltaseek_pc_defines " -DEIGEN_MALLOC_ALREADY_ALIGNED=1")
+endif()
+set(deltaseek_pc_link_requires "yaml-cpp assimp libcrypto")
+set(deltaseek_pc_link_libs "-lembree3 ${OpenMP_CXX_FLAGS}")
+if(BUILD_SHARED_LIBS)
+  set(deltaseek_pc_requires "eigen3")
+  set(deltaseek_pc_requires_private "${deltaseek_pc_link_requires}")
+  set(deltaseek_pc_libs "")
+  set(deltaseek_pc_libs_private "${deltaseek_pc_link_libs}")
+else()
+  set(deltaseek_pc_requires "eigen3 ${deltaseek_pc_link_requires}")
+  set(deltaseek_pc_requires_private "")
+  set(deltaseek_pc_libs "${deltaseek_pc_link_libs}")
+  set(deltaseek_pc_libs_private "")
+endif()
+file(RELATIVE_PATH deltaseek_pc_to_prefix /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)
+string(REGEX REPLACE "/$" "" deltaseek_pc_to_prefix "${deltaseek_pc_to_prefix}")
+configure_file(${PROJECT_SOURCE_DIR}/tools/cmake/deltaseek.pc.in
+  ${PROJECT_BINARY_DIR}/deltaseek.pc @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/deltaseek.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# deltaseek.1, the man page, from `deltaseek --help` and every command's --help
+# (tools/cmake/make_man_page.cmake), with Debian's help2man; without it the build leaves
+# the man page out and says so.
+find_program(DELTASEEK_HELP2MAN help2man)
+if(DELTASEEK_HELP2MAN)
+  add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/deltaseek.1
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:deltaseek_cli> -DHELP2MAN=${DELTASEEK_HELP2MAN}
+            -DOUTPUT=${PROJECT_BINARY_DIR}/deltaseek.1
+            -P ${PROJECT_SOURCE_DIR}/tools/cmake/make_man_page.cmake
+    DEPENDS deltaseek_cli ${PROJECT_SOURCE_DIR}/tools/cmake/make_man_page.cmake
+    COMMENT "Man page deltaseek.1 from --help")
+  add_custom_target(deltaseek_man ALL DEPENDS ${PROJECT_BINARY_DIR}/deltaseek.1)
+  install(FILES ${PROJECT_BINARY_DIR}/deltaseek.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "deltaseek: man page deltaseek.1 left out (help2man not found; "
+                 "apt-get install help2man)")
+endif()
+
 # The Python module `deltaseek` (python/, docs/python.md): when pybind11 and a python3 with
 # its development files are found. Not in the sanitizer builds: python3 cannot load a
 # module that needs the sanitizer runtimes.

@@ -81,6 +81,13 @@ if(NOT DELTASEEK_SANITIZE AND NOT DELTASEEK_FUZZ)
   set_tests_properties(Consumer.InstalledPackage PROPERTIES TIMEOUT 300)
 endif()
 
+# The man page (deltaseek.1, from --help by help2man at build time) lists every command.
+if(TARGET deltaseek_man)
+  add_test(NAME ManPage.DocumentsEveryCommand
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:deltaseek_cli> -DMAN=${PROJECT_BINARY_DIR}/deltaseek.1
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_man_page.cmake)
+endif()
+
 # The facade header stays free of report and writer code (tests/core/check_core_includes.cmake).
 add_test(NAME Core.HeaderIncludesNoReportCode
   COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER}
@@ -145,6 +152,12 @@ if(TARGET deltaseek_mpi)
               -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/mpi_sweep_check.cmake)
     set_tests_properties(Mpi.Compare${ranks}RanksPrintsWhatComparePrints PROPERTIES TIMEOUT 600)
   endforeach()
+  # README's own mpirun line, as written (tests/cli/readme_mpi_line.cmake).
+  add_test(NAME Readme.MpiLineRunsAsWritten
+    COMMAND ${CMAKE_COMMAND} -DREADME=${PROJECT_SOURCE_DIR}/README.md
+            -DMPI_CLI=$<TARGET_FILE:deltaseek_mpi>
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/readme_mpi_line.cmake)
+  set_tests_properties(Readme.MpiLineRunsAsWritten PROPERTIES TIMEOUT 600)
   add_test(NAME Mpi.SweepBadInputExitsTwoOnEveryRank
     COMMAND ${deltaseek_mpi_check} -DMODE=errors
             -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_sweep_errors

@@ -1,5 +1,6 @@
 # The consumer test (ctest Consumer.*): installs the build to a temporary prefix, builds
-# tests/consumer against it twice (the default flags and -march=native), runs it with
+# tests/consumer against it twice (the default flags and -march=native) and once with
+# a plain compiler line from pkg-config (deltaseek.pc), runs it with
 # and without DELTASEEK_DATA_DIR and checks the Hall B chassis counts and where the
 # scenes were found; then configures tests/consumer with add_subdirectory() of the checkout.
 #   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -DCXX=... [-DLAUNCHER=ccache]
@@ -29,11 +30,28 @@ foreach(file lib/cmake/deltaseek/deltaseekConfig.cmake
              lib/cmake/deltaseek/deltaseekConfigVersion.cmake
              lib/cmake/deltaseek/deltaseekTargets.cmake include/deltaseek/version.h
              include/deltaseek/kernels/types.h share/deltaseek/hall_b/scene.yaml
-             share/deltaseek/robots/husky_a300_ur5e.yaml bin/deltaseek)
+             share/deltaseek/robots/husky_a300_ur5e.yaml bin/deltaseek
+             lib/pkgconfig/deltaseek.pc)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "not installed: ${file}")
   endif()
 endforeach()
+# The JSON schemas, every one of docs/schemas.
+file(GLOB schemas RELATIVE ${SOURCE_DIR}/docs/schemas ${SOURCE_DIR}/docs/schemas/*.json)
+list(LENGTH schemas schema_count)
+if(schema_count LESS 10)
+  message(FATAL_ERROR "only ${schema_count} schemas in ${SOURCE_DIR}/docs/schemas")
+endif()
+foreach(schema IN LISTS schemas)
+  set(file share/deltaseek/schemas/${schema})
+  if(NOT EXISTS ${prefix}/${file})
+    message(FATAL_ERROR "not installed: ${file}")
+  endif()
+endforeach()
+# The man page, when the build made it (with help2man).
+if(EXISTS ${BUILD_DIR}/deltaseek.1 AND NOT EXISTS ${prefix}/share/man/man1/deltaseek.1)
+  message(FATAL_ERROR "not installed: share/man/man1/deltaseek.1")
+endif()
 
 set(expected "counts 30 23 0 0 10 14 16 29 of 240")
 set(launcher)
@@ -81,6 +99,25 @@ if(NOT run_output MATCHES "scenes ${WORK_DIR}/data\n" OR NOT run_output MATCHES 
   message(FATAL_ERROR "DELTASEEK_DATA_DIR was not used:\n${run_output}")
 endif()
 unset(ENV{DELTASEEK_DATA_DIR})
+
+# pkg-config, as a Make or Meson user builds: one compiler line with
+# `pkg-config --cflags --libs deltaseek` from the installed deltaseek.pc.
+find_program(PKG_CONFIG NAMES pkg-config REQUIRED)
+set(ENV{PKG_CONFIG_PATH} ${prefix}/lib/pkgconfig)
+run(${PKG_CONFIG} --cflags --libs deltaseek)
+string(STRIP "${run_output}" pc_flags)
+separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
+set(rpath)
+if(SHARED)
+  set(rpath -Wl,-rpath,${prefix}/lib)
+endif()
+run(${CXX} ${SOURCE_DIR}/tests/consumer/main.cpp -o ${WORK_DIR}/app_pkgconfig ${pc_flags} ${rpath})
+run(${WORK_DIR}/app_pkgconfig)
+if(NOT run_output MATCHES "${expected}")
+  message(FATAL_ERROR "pkg-config build: expected '${expected}', got:\n${run_output}")
+endif()
+message(STATUS "pkg-config: ${run_output}")
+unset(ENV{PKG_CONFIG_PATH})
 
 # add_subdirectory(): configure only (building would compile the library again).
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${WORK_DIR}/build_subdirectory

@@ -14,6 +14,7 @@ packages=(
   python3 python3-jsonschema python3-yaml
   python3-dev python3-pybind11 python3-numpy python3-pytest
   libopenmpi-dev openmpi-bin
+  help2man
 )
 if [[ "${1:-}" == asan ]]; then
   packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
