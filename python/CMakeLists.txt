@@ -9,7 +9,8 @@ set(DELTASEEK_PYTHON_INSTALL_DIR lib/python3/dist-packages CACHE STRING
   "Where `cmake --install` puts the Python package deltaseek, relative to the prefix")
 
 # NO_EXTRAS: no LTO or strip (the module is glue over a library built without LTO).
-pybind11_add_module(deltaseek_python MODULE NO_EXTRAS ${CMAKE_CURRENT_SOURCE_DIR}/deltaseek_module.cpp)
+pybind11_add_module(deltaseek_python MODULE NO_EXTRAS ${CMAKE_CURRENT_SOURCE_DIR}/deltaseek_module.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/arguments.cpp)
 set_target_properties(deltaseek_python PROPERTIES OUTPUT_NAME _core
   LIBRARY_OUTPUT_DIRECTORY ${DELTASEEK_PYTHON_DIR}/deltaseek$<0:>)
 target_link_libraries(deltaseek_python PRIVATE deltaseek::engine)

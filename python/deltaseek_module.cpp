@@ -21,13 +21,14 @@
 
 #include <deltaseek/core.h>
 
+#include "arguments.h"
+
 namespace py = pybind11;
 using namespace pybind11::literals;
 
 namespace deltaseek::python {
 namespace {
 
-using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 using Release = py::call_guard<py::gil_scoped_release>;
 
 void make_read_only(py::array& array) {
@@ -90,59 +91,60 @@ py::array_t<double> xy_array(const std::vector<Eigen::Vector2d>& points) {
     return out;
 }
 
-std::string shape_of(const py::array& array) {
-    std::string text = "(";
-    for (py::ssize_t i = 0; i < array.ndim(); ++i) {
-        if (i > 0) text += ", ";
-        text += std::to_string(array.shape(i));
-    }
-    return text + (array.ndim() == 1 ? ",)" : ")");
-}
-
-// The poses of `array` without a copy: its layout from `layout`, else from its shape
-// ((N, 4, 4) or (4, 4): matrices; (N, 7) or (7,): position + quaternion).
-PoseArray pose_array(const DoubleArray& array, std::optional<PoseLayout> layout,
-                     const std::string& argument) {
-    const std::span<const double> values(array.data(),
-                                         static_cast<std::size_t>(array.size()));
-    if (layout) return {values, *layout};
-    const auto dim = [&](int i) { return array.shape(i); };
-    if ((array.ndim() == 3 && dim(1) == 4 && dim(2) == 4) ||
-        (array.ndim() == 2 && dim(0) == 4 && dim(1) == 4)) {
-        return {values, PoseLayout::kMatrix4x4};
-    }
-    if ((array.ndim() == 2 && dim(1) == 7) || (array.ndim() == 1 && dim(0) == 7)) {
-        return {values, PoseLayout::kPositionQuaternion};
-    }
-    throw ArgumentError(argument, "shape " + shape_of(array) +
-                                      " is not (N, 4, 4), (N, 7), (4, 4) or (7,)");
-}
-
-std::vector<Eigen::Vector2d> xy_points(const DoubleArray& array,
-                                       const std::string& argument) {
-    const bool one = array.ndim() == 1 && array.shape(0) == 2;
-    if (!one && !(array.ndim() == 2 && array.shape(1) == 2)) {
-        throw ArgumentError(argument, "shape " + shape_of(array) + " is not (N, 2)");
-    }
-    std::vector<Eigen::Vector2d> points(static_cast<std::size_t>(array.size() / 2));
-    for (std::size_t i = 0; i < points.size(); ++i) {
-        points[i] = {array.data()[2 * i], array.data()[2 * i + 1]};
-    }
-    return points;
-}
-
 // world_from_camera of each pose as (N, 4, 4), C order.
-py::array_t<double> camera_array(const std::vector<SensorPose>& poses) {
+py::array_t<double> matrices_array(const std::vector<Eigen::Isometry3d>& poses) {
     const auto n = static_cast<py::ssize_t>(poses.size());
     py::array_t<double> out({n, py::ssize_t{4}, py::ssize_t{4}});
     double* o = out.mutable_data();
-    for (const SensorPose& pose : poses) {
-        const Eigen::Matrix4d& m = pose.world_from_camera.matrix();
+    for (const Eigen::Isometry3d& pose : poses) {
         for (int r = 0; r < 4; ++r) {
-            for (int c = 0; c < 4; ++c) *o++ = m(r, c);
+            for (int c = 0; c < 4; ++c) *o++ = pose.matrix()(r, c);
         }
     }
     return out;
+}
+
+py::array_t<double> camera_array(const std::vector<SensorPose>& poses) {
+    std::vector<Eigen::Isometry3d> matrices;
+    matrices.reserve(poses.size());
+    for (const SensorPose& pose : poses) matrices.push_back(pose.world_from_camera);
+    return matrices_array(matrices);
+}
+
+// `poses` written in `layout`, in an array of `shape` (the shape they came in).
+py::array_t<double> poses_in_layout(const std::vector<Eigen::Isometry3d>& poses,
+                                    PoseLayout layout, std::vector<py::ssize_t> shape) {
+    py::array_t<double> out(shape);
+    double* o = out.mutable_data();
+    for (const Eigen::Isometry3d& pose : poses) {
+        if (layout == PoseLayout::kMatrix4x4) {
+            for (int r = 0; r < 4; ++r) {
+                for (int c = 0; c < 4; ++c) *o++ = pose.matrix()(r, c);
+            }
+            continue;
+        }
+        const Eigen::Quaterniond q(pose.linear());
+        const Eigen::Vector3d t = pose.translation();
+        for (const double v : {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()}) *o++ = v;
+    }
+    return out;
+}
+
+// The poses `object` holds (read as read_poses() reads them, in `from`), converted by
+// `convert` and returned in the layout and shape they came in.
+template <class Convert>
+py::array_t<double> convert_poses(py::handle object, py::handle layout_object,
+                                  CameraFrame from, Convert convert) {
+    const DoubleArray array = real_array(object, "poses");
+    const PoseArray poses = pose_array(array, layout_arg(layout_object), from, "poses");
+    std::vector<Eigen::Isometry3d> read;
+    {
+        py::gil_scoped_release release;
+        read = convert(deltaseek::read_poses(poses, "poses"));
+    }
+    return poses_in_layout(
+        read, poses.layout,
+        std::vector<py::ssize_t>(array.shape(), array.shape() + array.ndim()));
 }
 
 template <class T, class F>
@@ -165,6 +167,20 @@ struct PoseSetArrays {
         return sensor == Sensor::kChassis ? chassis : wrist;
     }
 };
+
+// world_from_optical of (N, 4, 4) world_from_link matrices (exact: a signed
+// permutation of the rotation's columns).
+py::array_t<double> optical_array(const py::array_t<double>& link) {
+    std::vector<Eigen::Isometry3d> poses(static_cast<std::size_t>(link.shape(0)));
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+        Eigen::Matrix4d m;
+        for (int r = 0; r < 4; ++r) {
+            for (int c = 0; c < 4; ++c) m(r, c) = link.at(i, r, c);
+        }
+        poses[i] = to_optical(Eigen::Isometry3d(m));
+    }
+    return matrices_array(poses);
+}
 
 PoseSetArrays pose_set_arrays(const PoseSet& set) {
     PoseSetArrays out;
@@ -249,6 +265,15 @@ void bind_enums(py::module_& m) {
         .value("POSITION_QUATERNION", PoseLayout::kPositionQuaternion,
                "7 values a pose: x y z qx qy qz qw (scalar last, as ROS and SciPy); "
                "unit quaternion within UNIT_QUATERNION_TOLERANCE, normalised");
+    py::enum_<CameraFrame>(m, "CameraFrame",
+                           "The camera body frame of a pose (docs/frames.md); every "
+                           "frame= argument also takes 'link' or 'optical'.")
+        .value("LINK", CameraFrame::kLink,
+               "ROS *_link (REP 103): +x optical axis (forward), +y left, +z up; the "
+               "engine's own frame")
+        .value("OPTICAL", CameraFrame::kOptical,
+               "ROS *_optical_frame, OpenCV, Open3D: +z optical axis, +x right, +y "
+               "down");
     py::enum_<Sensor>(m, "Sensor", "A camera of the robot.")
         .value("CHASSIS", Sensor::kChassis, "the fixed chassis camera")
         .value("WRIST", Sensor::kWrist, "the eye-in-hand camera on the arm's flange");
@@ -357,14 +382,14 @@ void bind_options(py::module_& m) {
     const PlanOptions plan;
     py::class_<PlanOptions>(m, "PlanOptions", "What Engine.plan_route() plans.")
         .def(py::init([](std::string planner, Configuration configuration,
-                         TravelModel distance, std::optional<Eigen::Vector2d> start,
+                         TravelModel distance, py::object start,
                          std::optional<double> budget, std::optional<RouteOptions> route,
                          std::map<std::string, double> parameters) {
                  PlanOptions options;
                  options.planner = std::move(planner);
                  options.configuration = configuration;
                  options.distance = distance;
-                 options.start = start;
+                 if (!start.is_none()) options.start = xy_point(start, "start");
                  options.budget = budget;
                  if (route) options.route = *route;
                  options.parameters = std::move(parameters);
@@ -382,8 +407,16 @@ void bind_options(py::module_& m) {
         .def_readwrite(
             "parameters", &PlanOptions::parameters,
             "any planner's parameters by name (applied last), dict[str, float]")
-        .def_readwrite("start", &PlanOptions::start,
-                       "start xy, world frame, metres; None: the scene's start")
+        .def_property(
+            "start", [](const PlanOptions& options) { return options.start; },
+            [](PlanOptions& options, py::object start) {
+                if (start.is_none()) {
+                    options.start.reset();
+                } else {
+                    options.start = xy_point(start, "start");
+                }
+            },
+            "start xy (2,), world frame, metres; None: the scene's start")
         .def_readwrite("budget", &PlanOptions::budget,
                        "metres of driving; None: the scene's budget")
         .def_readwrite("route", &PlanOptions::route,
@@ -417,9 +450,14 @@ void bind_results(py::module_& m) {
                 return matrix_to_numpy(counts.visibility());
             },
             "V = visible / total (0 where total is 0), float64 (changes, poses)")
-        .def("visibility",
-             py::overload_cast<int, int>(&EvidenceCounts::visibility, py::const_),
-             "change"_a, "pose"_a, "V of one change from one pose")
+        .def(
+            "visibility",
+            [](const EvidenceCounts& counts, std::int64_t change, std::int64_t pose) {
+                return counts.visibility(change, pose);
+            },
+            "change"_a, "pose"_a,
+            "V of one change from one pose; ArgumentError 'pose: 99999 is out of range "
+            "[0, 240)' for an index outside the matrix")
         .def(
             "admissible",
             [](const EvidenceCounts& counts) {
@@ -432,8 +470,14 @@ void bind_results(py::module_& m) {
                 return matrix_to_numpy(std::move(out));
             },
             "20 * visible >= total and total > 0, bool (changes, poses)")
-        .def("admissible", &EvidenceCounts::admissible, "change"_a, "pose"_a,
-             "whether one change is admissibly seen from one pose")
+        .def(
+            "admissible",
+            [](const EvidenceCounts& counts, std::int64_t change, std::int64_t pose) {
+                return counts.admissible(change, pose);
+            },
+            "change"_a, "pose"_a,
+            "whether one change is admissibly seen from one pose; ArgumentError for an "
+            "index outside the matrix")
         .def("__repr__", [](const EvidenceCounts& counts) {
             return "<deltaseek.EvidenceCounts " + std::to_string(counts.changes()) +
                    " x " + std::to_string(counts.poses()) + ">";
@@ -471,21 +515,25 @@ void bind_results(py::module_& m) {
                       "the start xy, (2,), metres; None when none")
         .def(
             "poses",
-            [](const PoseSetArrays& set, Sensor sensor) { return set.poses(sensor); },
-            "sensor"_a, "chassis or wrist, (N, 4, 4)")
+            [](const PoseSetArrays& set, py::object sensor, py::object frame) {
+                const auto which = cast_arg<Sensor>(sensor, "sensor", "a Sensor");
+                if (frame_arg(frame) == CameraFrame::kLink) return set.poses(which);
+                return optical_array(set.poses(which));
+            },
+            "sensor"_a, "frame"_a = "link",
+            "chassis or wrist camera poses, world_from_camera (N, 4, 4) float64, in the "
+            "link frame (the arrays `chassis` and `wrist`) or, for frame='optical', a "
+            "new array of world_from_optical (docs/frames.md)")
         .def(
             "column",
-            [](const PoseSetArrays& set, Sensor sensor, int viewpoint) {
-                if (viewpoint < 0 || viewpoint >= set.viewpoints.shape(0)) {
-                    throw ArgumentError(
-                        "viewpoint", "must be in [0, " +
-                                         std::to_string(set.viewpoints.shape(0)) + ")");
-                }
+            [](const PoseSetArrays& set, Sensor sensor, std::int64_t viewpoint) {
+                check_index("viewpoint", viewpoint, set.viewpoints.shape(0));
                 const int base = set.viewpoints.at(viewpoint, 0);
                 return sensor == Sensor::kChassis ? base : set.wrist_column.at(viewpoint);
             },
             "sensor"_a, "viewpoint"_a,
-            "the row of poses(sensor) viewpoint uses; -1 when it has none");
+            "the row of poses(sensor) viewpoint uses; -1 when it has none. "
+            "ArgumentError 'viewpoint: 960 is out of range [0, 960)'");
 
     py::class_<CameraIntrinsics>(m, "CameraIntrinsics",
                                  "A pinhole camera (docs/model.md section 3): radians, "
@@ -633,12 +681,8 @@ void bind_results(py::module_& m) {
         .def_property_readonly("size", &TravelCosts::size, "S, the number of sites")
         .def(
             "from_site",
-            [](const TravelCosts& costs, int from) {
-                if (from < 0 || from >= costs.size()) {
-                    throw ArgumentError(
-                        "from_site",
-                        "must be in [0, " + std::to_string(costs.size()) + ")");
-                }
+            [](const TravelCosts& costs, std::int64_t from) {
+                check_index("from_site", from, costs.size());
                 using Row = std::shared_ptr<const std::vector<double>>;
                 Row row;
                 {
@@ -656,10 +700,12 @@ void bind_results(py::module_& m) {
             },
             "from_site"_a,
             "costs from site `from_site` to every site, (S,) float64, read-only view of "
-            "the kept row")
+            "the kept row; ArgumentError 'from_site: 5 is out of range [0, 3)'")
         .def(
             "from_point",
-            [](const TravelCosts& costs, const Eigen::Vector2d& from) {
+            [](const TravelCosts& costs, py::object from_xy) {
+                const Eigen::Vector2d from = xy_point(from_xy, "from_xy");
+                if (!from.allFinite()) throw ArgumentError("from_xy", "not finite");
                 std::vector<double> row;
                 {
                     py::gil_scoped_release release;
@@ -698,13 +744,20 @@ void bind_results(py::module_& m) {
              "occupied cells in the grid")
         .def(
             "cell_centre",
-            [](const OccupancyGrid& grid, int row, int col) {
-                return grid.cell_centre({row, col});
+            [](const OccupancyGrid& grid, std::int64_t row, std::int64_t col) {
+                // origin + (col, row) * resolution, for any cell (outside the grid too).
+                return Eigen::Vector2d(
+                    grid.origin() +
+                    Eigen::Vector2d(static_cast<double>(col), static_cast<double>(row)) *
+                        grid.resolution());
             },
-            "row"_a, "col"_a, "world xy of a cell's centre, (2,)")
+            "row"_a, "col"_a,
+            "world xy of a cell's centre, (2,): origin + (col, row) * resolution, for "
+            "any cell, inside the grid or not")
         .def(
             "nearest_cell",
-            [](const OccupancyGrid& grid, const Eigen::Vector2d& xy) {
+            [](const OccupancyGrid& grid, py::object xy_object) {
+                const Eigen::Vector2d xy = xy_point(xy_object, "xy");
                 if (!xy.allFinite()) throw ArgumentError("xy", "not finite");
                 const GridCell cell = grid.nearest_cell(xy);
                 return py::make_tuple(cell.row, cell.col);
@@ -712,8 +765,11 @@ void bind_results(py::module_& m) {
             "xy"_a, "(row, col) of the cell whose centre is nearest; may lie outside")
         .def(
             "is_occupied",
-            [](const OccupancyGrid& grid, int row, int col) {
-                return grid.is_occupied({row, col});
+            [](const OccupancyGrid& grid, std::int64_t row, std::int64_t col) {
+                const bool inside =
+                    row >= 0 && row < grid.rows() && col >= 0 && col < grid.cols();
+                return !inside ||
+                       grid.is_occupied({static_cast<int>(row), static_cast<int>(col)});
             },
             "row"_a, "col"_a, "cells outside the grid count as occupied");
 }
@@ -776,27 +832,39 @@ void bind_engine(py::module_& m) {
             "the arm's inspection postures, in route order")
         .def(
             "score_changes",
-            [](const Engine& e, const DoubleArray& poses,
-               std::optional<PoseLayout> layout) {
-                const PoseArray array = pose_array(poses, layout, "poses");
+            [](const Engine& e, py::object poses, py::object layout, py::object frame) {
+                const DoubleArray values = real_array(poses, "poses");
+                const PoseArray array =
+                    pose_array(values, layout_arg(layout), frame_arg(frame), "poses");
+                py::gil_scoped_release release;
                 return e.score_changes(array);
             },
-            "poses"_a, "layout"_a = py::none(), Release(),
+            "poses"_a, "layout"_a = py::none(), "frame"_a = "link",
             "Exact evidence of every change (rows, change_ids order) from every camera "
-            "pose (columns). poses: world_from_camera as (N, 4, 4) or (4, 4) float64, or "
-            "x y z qx qy qz qw as (N, 7) or (7,); C-contiguous float64 is read without "
-            "a copy. layout: read a flat array this way instead of by shape. "
+            "pose (columns). "
+            "poses: world_from_camera as (N, 4, 4) or (4, 4), or x y z qx qy qz qw as "
+            "(N, 7) or (7,), float64 or float32 (integers converted; bool, complex and "
+            "object arrays refused); C-contiguous float64 is read without a copy. "
+            "layout: read a flat array this way instead of by shape. frame: the camera "
+            "body frame of the poses, 'link' (+x optical axis, +y left, +z up; the "
+            "default) or 'optical' (+z optical axis, +x right, +y down: OpenCV, Open3D), "
+            "docs/frames.md. "
             "ArgumentError naming the pose: 'poses[17]: non-finite translation'.")
         .def(
             "score_elements",
-            [](const Engine& e, const std::vector<std::string>& elements,
-               const DoubleArray& poses, std::optional<PoseLayout> layout) {
-                const PoseArray array = pose_array(poses, layout, "poses");
-                return e.score_elements(elements, array);
+            [](const Engine& e, py::object elements, py::object poses, py::object layout,
+               py::object frame) {
+                const std::vector<std::string> ids = id_list(elements, "elements");
+                const DoubleArray values = real_array(poses, "poses");
+                const PoseArray array =
+                    pose_array(values, layout_arg(layout), frame_arg(frame), "poses");
+                py::gil_scoped_release release;
+                return e.score_elements(ids, array);
             },
-            "elements"_a, "poses"_a, "layout"_a = py::none(), Release(),
+            "elements"_a, "poses"_a, "layout"_a = py::none(), "frame"_a = "link",
             "The same for elements of the actual scene by id (rows, in the order given), "
-            "each as its own target, itself left out of the occluders.")
+            "each as its own target, itself left out of the occluders. elements: a "
+            "list of str; poses, layout and frame as for score_changes().")
         .def(
             "candidate_poses",
             [](const Engine& e) {
@@ -811,13 +879,22 @@ void bind_engine(py::module_& m) {
             "call).")
         .def("envelope", &Engine::envelope, py::return_value_policy::reference_internal,
              Release(), "The vertical envelope of both cameras over this scene.")
-        .def("distance", &Engine::distance, "from_xy"_a, "to_xy"_a, Release(),
-             "Drivable distance around the nominal scene's obstacles, metres; None when "
-             "no path exists or a point is farther than the snap radius from every free "
-             "cell.")
+        .def(
+            "distance",
+            [](const Engine& e, py::object from_xy, py::object to_xy) {
+                const Eigen::Vector2d from = xy_point(from_xy, "from_xy");
+                const Eigen::Vector2d to = xy_point(to_xy, "to_xy");
+                py::gil_scoped_release release;
+                return e.distance(from, to);
+            },
+            "from_xy"_a, "to_xy"_a,
+            "Drivable distance around the nominal scene's obstacles, metres; None when "
+            "no path exists or a point is farther than the snap radius from every free "
+            "cell.")
         .def(
             "distances",
-            [](const Engine& e, const Eigen::Vector2d& from, const DoubleArray& to) {
+            [](const Engine& e, py::object from_xy, py::object to) {
+                const Eigen::Vector2d from = xy_point(from_xy, "from_xy");
                 const std::vector<Eigen::Vector2d> points = xy_points(to, "to_xy");
                 std::vector<std::optional<double>> metres;
                 {
@@ -831,26 +908,48 @@ void bind_engine(py::module_& m) {
             "from_xy"_a, "to_xy"_a,
             "Drivable distances from one point to many (to_xy (N, 2)), one field: "
             "float64 (N,), metres, +inf where distance() gives None.")
-        .def("distance_field", &Engine::distance_field, "from_xy"_a, Release(),
-             "The whole field from a point; None when it is off every free cell.")
-        .def("driven_path", &Engine::driven_path, "from_xy"_a, "to_xy"_a, Release(),
-             "The shortest drivable path; None exactly when distance() is None.")
+        .def(
+            "distance_field",
+            [](const Engine& e, py::object from_xy) {
+                const Eigen::Vector2d from = xy_point(from_xy, "from_xy");
+                py::gil_scoped_release release;
+                return e.distance_field(from);
+            },
+            "from_xy"_a,
+            "The whole field from a point; None when it is off every free cell.")
+        .def(
+            "driven_path",
+            [](const Engine& e, py::object from_xy, py::object to_xy) {
+                const Eigen::Vector2d from = xy_point(from_xy, "from_xy");
+                const Eigen::Vector2d to = xy_point(to_xy, "to_xy");
+                py::gil_scoped_release release;
+                return e.driven_path(from, to);
+            },
+            "from_xy"_a, "to_xy"_a,
+            "The shortest drivable path; None exactly when distance() is None.")
         .def_property_readonly("grid", &Engine::grid,
                                py::return_value_policy::reference_internal,
                                "the occupancy grid of the drivable distances")
         .def(
             "plan_route",
-            [](const Engine& e, const PlanOptions& options) {
+            [](const Engine& e, py::object options_object) {
+                const auto options =
+                    cast_arg<PlanOptions>(options_object, "options", "a PlanOptions");
+                py::gil_scoped_release release;
                 return e.plan_route(options);
             },
-            "options"_a = PlanOptions{}, Release(),
+            "options"_a = PlanOptions{},
             "Plans a route over candidate_poses() with the named planner, the nominal "
             "scene's elements as its model. ArgumentError for an unknown planner.")
         .def(
             "plan_route",
-            [](const Engine& e, const Eigen::MatrixXd& visibility, const DoubleArray& xy,
-               const PlanOptions& options) {
+            [](const Engine& e, py::object visibility_object, py::object xy,
+               py::object options_object) {
+                const Eigen::MatrixXd visibility =
+                    real_matrix(visibility_object, "visibility");
                 const std::vector<Eigen::Vector2d> points = xy_points(xy, "viewpoint_xy");
+                const auto options =
+                    cast_arg<PlanOptions>(options_object, "options", "a PlanOptions");
                 py::gil_scoped_release release;
                 return e.plan_route(visibility, points, options);
             },
@@ -903,28 +1002,54 @@ PYBIND11_MODULE(_core, m) {
     m.def("values_per_pose", &values_per_pose, "layout"_a, "16 or 7");
     m.def(
         "read_poses",
-        [](const DoubleArray& poses, std::optional<PoseLayout> layout,
-           const std::string& argument) {
+        [](py::object poses, py::object layout, const std::string& argument,
+           py::object frame) {
+            const DoubleArray values = real_array(poses, argument);
+            const PoseArray array =
+                pose_array(values, layout_arg(layout), frame_arg(frame), argument);
             std::vector<Eigen::Isometry3d> read;
             {
                 py::gil_scoped_release release;
-                read =
-                    deltaseek::read_poses(pose_array(poses, layout, argument), argument);
+                read = deltaseek::read_poses(array, argument);
             }
-            py::array_t<double> out(
-                {static_cast<py::ssize_t>(read.size()), py::ssize_t{4}, py::ssize_t{4}});
-            double* o = out.mutable_data();
-            for (const Eigen::Isometry3d& pose : read) {
-                for (int r = 0; r < 4; ++r) {
-                    for (int c = 0; c < 4; ++c) *o++ = pose.matrix()(r, c);
-                }
-            }
-            return out;
+            return matrices_array(read);
         },
-        "poses"_a, "layout"_a = py::none(), "argument"_a = "poses",
+        "poses"_a, "layout"_a = py::none(), "argument"_a = "poses", "frame"_a = "link",
         "Reads and checks poses as score_changes() does and returns them as (N, 4, 4) "
-        "matrices (quaternions normalised). ArgumentError names `argument` and the "
+        "world_from_link matrices, the engine's frame (quaternions normalised, "
+        "frame='optical' poses converted). ArgumentError names `argument` and the "
         "index.");
+    m.def(
+        "link_from_optical",
+        []() {
+            return matrices_array({deltaseek::link_from_optical()}).attr("reshape")(4, 4);
+        },
+        "The (4, 4) rotation from the optical camera frame to the link camera frame "
+        "(columns: the optical x, y, z axes in link coordinates): world_from_optical = "
+        "world_from_link @ link_from_optical() (docs/frames.md).");
+    m.def(
+        "to_optical",
+        [](py::object poses, py::object layout) {
+            return convert_poses(poses, layout, CameraFrame::kLink,
+                                 [](const std::vector<Eigen::Isometry3d>& link) {
+                                     return deltaseek::to_optical(link);
+                                 });
+        },
+        "poses"_a, "layout"_a = py::none(),
+        "world_from_optical of world_from_link poses, in the layout and shape they came "
+        "in ((N, 4, 4), (4, 4), (N, 7) or (7,), float64); the poses are checked as "
+        "score_changes() checks them.");
+    m.def(
+        "to_link",
+        [](py::object poses, py::object layout) {
+            return convert_poses(
+                poses, layout, CameraFrame::kOptical,
+                [](std::vector<Eigen::Isometry3d> link) { return link; });
+        },
+        "poses"_a, "layout"_a = py::none(),
+        "world_from_link of world_from_optical poses (OpenCV, Open3D, ROS "
+        "*_optical_frame), in the layout and shape they came in; checked as "
+        "score_changes() checks them.");
     m.def("shipped_scenes_dir", &shipped_scenes_dir,
           "The shipped data folder: $DELTASEEK_DATA_DIR, else the installed "
           "share/deltaseek, else the source tree's scenes/.");

@@ -9,6 +9,12 @@ and route planning, as a scoring backend for view planners (docs/python.md).
 
 import os as _os
 
+try:
+    import numpy as _numpy  # noqa: F401  (the module's arrays are numpy arrays)
+except ImportError as _error:
+    raise ImportError(
+        f"deltaseek needs numpy (apt-get install python3-numpy): {_error}") from _error
+
 from . import _install
 
 
@@ -28,3 +34,16 @@ _use_installed_scenes()
 
 from ._core import *  # noqa: E402,F401,F403
 from ._core import __version__  # noqa: E402,F401
+
+
+def _name_types_deltaseek() -> None:
+    # The classes live in deltaseek._core; they print as deltaseek.X, where users
+    # import them from ("deltaseek.ArgumentError: pose: 99999 is out of range ...").
+    from . import _core
+    for _value in vars(_core).values():
+        if isinstance(_value, type) and _value.__module__ == _core.__name__:
+            _value.__module__ = __name__
+
+
+_name_types_deltaseek()
+

@@ -182,5 +182,7 @@ def test_travel_costs_agree_with_distances(engine):
     straight = engine.travel_costs(deltaseek.TravelModel.EUCLIDEAN).from_site(3)
     np.testing.assert_allclose(straight, np.hypot(*(costs.sites - costs.sites[3]).T))
     assert np.all(row >= straight - 2 * engine.grid.resolution)
-    with pytest.raises(deltaseek.ArgumentError, match=r"^from_site: must be in \[0, "):
+    n = costs.size
+    with pytest.raises(deltaseek.ArgumentError,
+                       match=rf"^from_site: {n} is out of range \[0, {n}\)$"):
         costs.from_site(costs.size)

@@ -165,7 +165,7 @@ TEST(VisibilityEngine, MixedSceneMapsElementsToGeometryIds) {
     SurfaceSamples wrong = targets[0];
     wrong.excluded_geometry = 3;
     EXPECT_EQ(engine.visible_samples({&wrong, 1}, camera, CameraModel{})(0, 0), 9);
-    EXPECT_THROW(engine.geometry_id(4), std::out_of_range);
+    EXPECT_THROW(engine.geometry_id(4), ArgumentError);
 }
 
 Scene one_mesh_scene(const Element& element, const std::string& file) {

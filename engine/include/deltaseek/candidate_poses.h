@@ -45,7 +45,8 @@ struct CandidateSet {
 
     // positions.size() * yaws.size().
     std::int64_t base_pose_count() const;
-    // Base pose b, 0 <= b < base_pose_count() (not checked: the caller's loop bound).
+    // Base pose b, 0 <= b < base_pose_count(); ArgumentError "base_pose: 240 is out of
+    // range [0, 240)" otherwise.
     BasePose base_pose(std::int64_t b) const;
 };
 // The headings of `count` equally spaced yaws in the reference order and values:

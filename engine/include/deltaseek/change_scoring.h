@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -24,7 +25,8 @@ struct ChangeEvidence {
 };
 
 // Evidence of every change of the bundle's scenario, in scenario order, against
-// `actual`, the engine built over bundle.actual:
+// `actual`, the engine built over bundle.actual (ArgumentError when it is not: an
+// element a change names is not in `actual`, or `actual` has another element count):
 //   unexpected, rotated, resized: the actual element, occluders = actual minus it
 //     (a mesh element stays among its own occluders, see mesh_samples.h);
 //   missing: the nominal element (its box, or its nominal mesh), occluders = the whole
@@ -46,9 +48,10 @@ struct EvidenceCounts {
 
     int changes() const { return static_cast<int>(visible.rows()); }
     int poses() const { return static_cast<int>(visible.cols()); }
-    // visible / total, 0 when total is 0.
-    double visibility(int change, int pose) const;
-    bool admissible(int change, int pose) const;
+    // visible / total, 0 when total is 0. ArgumentError "change: 8 is out of range
+    // [0, 8)" (or "pose: ...") for an index outside the matrix.
+    double visibility(std::int64_t change, std::int64_t pose) const;
+    bool admissible(std::int64_t change, std::int64_t pose) const;
     // The changes x poses matrix of visibility(c, p).
     Eigen::MatrixXd visibility() const;
 };

@@ -3,11 +3,14 @@
 // The scoring backend in one header: load a scene and a robot, build the engine once,
 // then ask it anything a view planner needs. It includes no report, figure or file
 // writer code (those are deltaseek/study_api.h). Units: metres and radians, world
-// frame; camera body frame +x optical axis, +y left, +z up (docs/model.md §3).
+// frame. Camera poses are world_from_camera in the ROS `*_link` body frame (+x optical
+// axis, +y left, +z up, docs/model.md §3) unless a call is told CameraFrame::kOptical
+// (+z optical axis, +x right, +y down: OpenCV, Open3D; docs/frames.md).
 //
 // Every const member is thread-safe: call one Engine from many threads at once.
 // Bad arguments throw ArgumentError naming the argument and the index
-// ("poses[17]: non-finite translation"); bad files throw InputError
+// ("poses[17]: non-finite translation"; an index argument out of range: "pose: 99999
+// is out of range [0, 240)"); bad files throw InputError
 // ("FILE:LINE: message"). Expected outcomes of a query (an unreachable goal, a
 // planner that finds nothing affordable) are values, not exceptions.
 
@@ -32,6 +35,7 @@
 #include "deltaseek/greedy_route.h"
 #include "deltaseek/occupancy_grid.h"
 #include "deltaseek/planner.h"
+#include "deltaseek/pose_array.h"
 #include "deltaseek/pose_set.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/scene_bundle.h"
@@ -39,43 +43,6 @@
 #include "deltaseek/version.h"
 
 namespace deltaseek {
-
-// How a flat array of doubles holds camera poses (world_from_camera).
-enum class PoseLayout {
-    // 16 doubles per pose: a 4 x 4 homogeneous matrix, row-major (numpy's (N, 4, 4)
-    // C order). The last row must be 0 0 0 1, the rotation orthonormal.
-    kMatrix4x4,
-    // 7 doubles per pose: x y z qx qy qz qw (scalar last, as ROS and SciPy). The
-    // quaternion must have unit norm within kUnitQuaternionTolerance; it is normalised.
-    kPositionQuaternion,
-};
-const char* to_string(PoseLayout layout);
-int values_per_pose(PoseLayout layout);  // 16 or 7
-
-// A rotation is accepted when max |R^T R - I| <= this; a quaternion when
-// | |q| - 1 | <= kUnitQuaternionTolerance.
-inline constexpr double kOrthonormalTolerance = 1e-6;
-inline constexpr double kUnitQuaternionTolerance = 1e-4;
-
-// A non-owning view of camera poses in one of the layouts above. `values` holds
-// count * values_per_pose(layout) doubles.
-struct PoseArray {
-    std::span<const double> values;
-    PoseLayout layout = PoseLayout::kMatrix4x4;
-
-    std::size_t count() const;  // values.size() / values_per_pose(layout)
-};
-
-// Reads and checks every pose of `poses`. Throws ArgumentError naming `argument` and
-// the pose index: "poses[17]: non-finite translation", "poses[3]: rotation is not
-// orthonormal (max |R^T R - I| = 0.02)", "poses: 30 values is not a whole number of
-// 7-value poses".
-std::vector<Eigen::Isometry3d> read_poses(const PoseArray& poses,
-                                          const std::string& argument = "poses");
-
-// Checks camera poses given as isometries, as read_poses() does.
-void check_poses(std::span<const Eigen::Isometry3d> poses,
-                 const std::string& argument = "poses");
 
 // How an Engine is built. Defaults give the paper's model (docs/model.md).
 struct EngineOptions {
@@ -154,9 +121,11 @@ class Engine {
 
     // Exact evidence of every change (rows, scenario order) from every pose (columns):
     // visible samples and samples in all; V = visible / total, admissible when
-    // 20 * visible >= total (docs/model.md §5).
+    // 20 * visible >= total (docs/model.md §5). The poses are in poses.frame, or in
+    // `frame` for isometries (converted to the link frame, exactly).
     EvidenceCounts score_changes(const PoseArray& poses) const;
-    EvidenceCounts score_changes(std::span<const Eigen::Isometry3d> poses) const;
+    EvidenceCounts score_changes(std::span<const Eigen::Isometry3d> poses,
+                                 CameraFrame frame = CameraFrame::kLink) const;
 
     // The same for elements of the actual scene by id, each as its own target with
     // itself left out of the occluders (a box never hides itself). ArgumentError
@@ -164,10 +133,12 @@ class Engine {
     EvidenceCounts score_elements(std::span<const std::string> elements,
                                   const PoseArray& poses) const;
     EvidenceCounts score_elements(std::span<const std::string> elements,
-                                  std::span<const Eigen::Isometry3d> poses) const;
+                                  std::span<const Eigen::Isometry3d> poses,
+                                  CameraFrame frame = CameraFrame::kLink) const;
 
     // The candidate sensor poses of the scene (grid, room, start and yaws of the
-    // options): base poses, viewpoints, chassis and wrist camera poses. Built once.
+    // options): base poses, viewpoints, chassis and wrist camera poses (link frame;
+    // PoseSet::cameras(sensor, CameraFrame::kOptical) for the optical frame). Built once.
     const PoseSet& candidate_poses() const;
     // The vertical envelope of both cameras over this scene (docs/model.md §8).
     const EnvelopeReport& envelope() const;
@@ -200,7 +171,8 @@ class Engine {
                             const PlanOptions& options = {}) const;
     // V of every nominal element (rows, scene order) from every candidate viewpoint
     // (columns) for a configuration: what plan_route() assumes. Built once per
-    // configuration.
+    // configuration. ArgumentError for a value that is not a Configuration (as for
+    // PlanOptions::configuration and travel_costs()'s model).
     const Eigen::MatrixXd& planner_visibility(Configuration configuration) const;
     // The planners plan_route() knows, by name (planner_names()).
     static std::vector<std::string> planners();

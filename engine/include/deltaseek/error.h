@@ -42,4 +42,8 @@ class ArgumentError : public std::invalid_argument {
     std::string message_;
 };
 
+// Checks an index argument: throws ArgumentError "ARGUMENT: VALUE is out of range
+// [0, SIZE)" (index() -1, the argument is the index) unless 0 <= value < size.
+void check_index(const std::string& argument, std::int64_t value, std::int64_t size);
+
 }  // namespace deltaseek

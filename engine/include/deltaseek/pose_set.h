@@ -1,9 +1,11 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "deltaseek/camera_frame.h"
 #include "deltaseek/candidate_poses.h"
 #include "deltaseek/robot.h"
 #include "deltaseek/sensor_poses.h"
@@ -29,10 +31,13 @@ struct PoseSet {
 
     const std::vector<SensorPose>& poses(Sensor sensor) const;
     // The column of `sensor`'s poses that viewpoint v uses; -1 when it has none (a
-    // wrist camera below the arm's minimum height).
-    int column(Sensor sensor, int viewpoint) const;
-    // world_from_camera of poses(sensor), in column order.
-    std::vector<Eigen::Isometry3d> cameras(Sensor sensor) const;
+    // wrist camera below the arm's minimum height). ArgumentError "viewpoint: 960 is
+    // out of range [0, 960)" for an index outside `viewpoints`.
+    int column(Sensor sensor, std::int64_t viewpoint) const;
+    // world_from_camera of poses(sensor), in column order, in the camera body frame
+    // `frame` (SensorPose holds the link frame; docs/frames.md).
+    std::vector<Eigen::Isometry3d> cameras(Sensor sensor,
+                                           CameraFrame frame = CameraFrame::kLink) const;
     // The base position of every viewpoint.
     std::vector<Eigen::Vector2d> viewpoint_xy() const;
 };

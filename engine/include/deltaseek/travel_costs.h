@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <span>
@@ -40,8 +41,9 @@ class TravelCosts {
     const std::vector<Eigen::Vector2d>& sites() const;
     int size() const;
 
-    // Costs from site `from` to every site (index order).
-    std::shared_ptr<const std::vector<double>> from_site(int from) const;
+    // Costs from site `from` to every site (index order). ArgumentError "from: 5 is
+    // out of range [0, 3)" for a bad index.
+    std::shared_ptr<const std::vector<double>> from_site(std::int64_t from) const;
     // Costs from any point to every site.
     std::vector<double> from_point(const Eigen::Vector2d& from) const;
     // Builds every row now, with `threads` threads (a comparison over many planners

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <span>
@@ -82,8 +83,9 @@ class VisibilityEngine {
                                 VisibilityStats* stats = nullptr) const;
 
     // element_target_samples() of scene element i: a box excludes its own geometry, a
-    // mesh excludes nothing. std::out_of_range for a bad index.
-    SurfaceSamples element_samples(int element) const;
+    // mesh excludes nothing. ArgumentError "element: 14 is out of range [0, 14)" for a
+    // bad index.
+    SurfaceSamples element_samples(std::int64_t element) const;
 
     // The mesh file at `path` as read (file frame): one this engine's scene uses, or
     // another (the nominal mesh a change removed), read on first use and kept.
@@ -91,8 +93,8 @@ class VisibilityEngine {
     // when the file cannot be read.
     const TriangleMesh& mesh_file(const std::string& path) const;
 
-    // Kernel geometry id of scene element i. std::out_of_range for a bad index.
-    int geometry_id(int element) const;
+    // Kernel geometry id of scene element i. ArgumentError for a bad index, as above.
+    int geometry_id(std::int64_t element) const;
 
     int element_count() const;
     int mesh_count() const;  // elements entered as triangles

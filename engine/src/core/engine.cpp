@@ -34,6 +34,15 @@ OccupancyGrid occupancy(const SceneBundle& bundle, const Robot& robot,
     return OccupancyGrid(bundle.nominal, options);
 }
 
+void check_configuration(Configuration configuration) {
+    const int value = static_cast<int>(configuration);
+    if (value < 0 || value > static_cast<int>(Configuration::kBoth)) {
+        throw ArgumentError("configuration", std::to_string(value) +
+                                                 " is not a Configuration (0 chassis, "
+                                                 "1 wrist, 2 both)");
+    }
+}
+
 void check_point(const Eigen::Vector2d& xy, const std::string& argument,
                  std::int64_t index = -1) {
     if (!xy.allFinite()) throw ArgumentError(argument, index, "non-finite coordinates");
@@ -82,6 +91,7 @@ struct Engine::Impl {
     mutable Eigen::MatrixXd planner[3];  // by Configuration
 
     const Eigen::MatrixXd& planner_matrix(Configuration configuration) const {
+        check_configuration(configuration);
         std::call_once(planner_once, [this] {
             const PlannerVisibility v = deltaseek::planner_visibility(
                 bundle.nominal, poses, camera, {.threads = options.threads});
@@ -203,9 +213,11 @@ EvidenceCounts Engine::score_changes(const PoseArray& poses) const {
     return impl_->score(nullptr, cameras);
 }
 
-EvidenceCounts Engine::score_changes(std::span<const Eigen::Isometry3d> poses) const {
+EvidenceCounts Engine::score_changes(std::span<const Eigen::Isometry3d> poses,
+                                     CameraFrame frame) const {
     check_poses(poses);
-    return impl_->score(nullptr, poses);
+    if (frame == CameraFrame::kLink) return impl_->score(nullptr, poses);
+    return impl_->score(nullptr, to_link(poses));
 }
 
 EvidenceCounts Engine::score_elements(std::span<const std::string> elements,
@@ -216,10 +228,12 @@ EvidenceCounts Engine::score_elements(std::span<const std::string> elements,
 }
 
 EvidenceCounts Engine::score_elements(std::span<const std::string> elements,
-                                      std::span<const Eigen::Isometry3d> poses) const {
+                                      std::span<const Eigen::Isometry3d> poses,
+                                      CameraFrame frame) const {
     const std::vector<ChangeEvidence> evidence = impl_->element_evidence(elements);
     check_poses(poses);
-    return impl_->score(&evidence, poses);
+    if (frame == CameraFrame::kLink) return impl_->score(&evidence, poses);
+    return impl_->score(&evidence, to_link(poses));
 }
 
 const PoseSet& Engine::candidate_poses() const { return impl_->poses; }
@@ -279,6 +293,10 @@ const Eigen::MatrixXd& Engine::planner_visibility(Configuration configuration) c
 std::vector<std::string> Engine::planners() { return planner_names(); }
 
 const TravelCosts& Engine::travel_costs(TravelModel model) const {
+    if (model != TravelModel::kGrid && model != TravelModel::kEuclidean) {
+        throw ArgumentError("model", std::to_string(static_cast<int>(model)) +
+                                         " is not a TravelModel (0 grid, 1 euclidean)");
+    }
     return model == TravelModel::kGrid ? impl_->grid_costs : impl_->straight_costs;
 }
 

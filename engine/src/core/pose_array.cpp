@@ -2,7 +2,9 @@
 #include <cstdio>
 #include <string>
 
-#include "deltaseek/core.h"
+#include "deltaseek/pose_array.h"
+
+#include "deltaseek/error.h"
 
 namespace deltaseek {
 namespace {
@@ -108,9 +110,11 @@ std::vector<Eigen::Isometry3d> read_poses(const PoseArray& poses,
     for (std::size_t i = 0; i < poses.count(); ++i) {
         const std::span<const double> values = poses.values.subspan(i * width, width);
         const auto index = static_cast<std::int64_t>(i);
-        result.push_back(poses.layout == PoseLayout::kMatrix4x4
-                             ? read_matrix(values, argument, index)
-                             : read_position_quaternion(values, argument, index));
+        const Eigen::Isometry3d pose =
+            poses.layout == PoseLayout::kMatrix4x4
+                ? read_matrix(values, argument, index)
+                : read_position_quaternion(values, argument, index);
+        result.push_back(link_pose(pose, poses.frame));
     }
     return result;
 }

@@ -80,11 +80,9 @@ TravelModel TravelCosts::model() const { return impl_->model; }
 const std::vector<Eigen::Vector2d>& TravelCosts::sites() const { return impl_->sites; }
 int TravelCosts::size() const { return static_cast<int>(impl_->sites.size()); }
 
-std::shared_ptr<const std::vector<double>> TravelCosts::from_site(int from) const {
-    if (from < 0 || from >= size()) {
-        throw ArgumentError("from", from,
-                            "no such site (" + std::to_string(size()) + " sites)");
-    }
+std::shared_ptr<const std::vector<double>> TravelCosts::from_site(
+    std::int64_t from) const {
+    check_index("from", from, size());
     {
         const std::lock_guard lock(impl_->mutex);
         if (impl_->rows[from]) return impl_->rows[from];

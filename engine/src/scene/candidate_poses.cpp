@@ -51,6 +51,7 @@ std::int64_t CandidateSet::base_pose_count() const {
 }
 
 BasePose CandidateSet::base_pose(std::int64_t b) const {
+    check_index("base_pose", b, base_pose_count());
     const auto headings = static_cast<std::int64_t>(yaws.size());
     const auto position = static_cast<int>(b / headings);
     const auto heading = static_cast<int>(b % headings);

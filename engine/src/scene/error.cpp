@@ -38,4 +38,11 @@ ArgumentError::ArgumentError(std::string argument, std::int64_t index,
 ArgumentError::ArgumentError(std::string argument, const std::string& message)
     : ArgumentError(std::move(argument), -1, message) {}
 
+void check_index(const std::string& argument, std::int64_t value, std::int64_t size) {
+    if (value < 0 || value >= size) {
+        throw ArgumentError(argument, std::to_string(value) + " is out of range [0, " +
+                                          std::to_string(size) + ")");
+    }
+}
+
 }  // namespace deltaseek

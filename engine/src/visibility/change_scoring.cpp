@@ -3,6 +3,7 @@
 #include <unordered_map>
 
 #include "deltaseek/change_scoring.h"
+#include "deltaseek/error.h"
 #include "visibility/kernel_types.h"
 
 namespace deltaseek {
@@ -28,12 +29,25 @@ std::vector<ChangeEvidence> change_evidence(const SceneBundle& bundle,
     for (int i = 0; i < static_cast<int>(bundle.actual.elements.size()); ++i) {
         actual_index.emplace(bundle.actual.elements[i].id, i);
     }
+    if (actual.element_count() != static_cast<int>(bundle.actual.elements.size())) {
+        throw ArgumentError("actual", "an engine of " +
+                                          std::to_string(actual.element_count()) +
+                                          " elements, but bundle.actual has " +
+                                          std::to_string(bundle.actual.elements.size()) +
+                                          ": build it over bundle.actual");
+    }
     std::vector<ChangeEvidence> evidence;
     for (const Change& change : bundle.scenario.changes) {
         ChangeEvidence e;
         e.change_id = change.id;
         if (change.type != ChangeType::kMissing) {
-            e.targets.push_back(actual.element_samples(actual_index.at(change.target)));
+            const auto found = actual_index.find(change.target);
+            if (found == actual_index.end()) {
+                throw ArgumentError("bundle", "change '" + change.id + "': element '" +
+                                                  change.target +
+                                                  "' is not in bundle.actual");
+            }
+            e.targets.push_back(actual.element_samples(found->second));
         }
         if (change.type == ChangeType::kMissing ||
             change.type == ChangeType::kDisplaced) {
@@ -49,19 +63,34 @@ bool is_admissible_count(int visible, int total) {
     return total > 0 && 20 * static_cast<long long>(visible) >= total;
 }
 
-double EvidenceCounts::visibility(int change, int pose) const {
-    const int t = total(change, pose);
-    return t == 0 ? 0.0 : static_cast<double>(visible(change, pose)) / t;
+namespace {
+
+void check_cell(const EvidenceCounts& counts, std::int64_t change, std::int64_t pose) {
+    check_index("change", change, counts.visible.rows());
+    check_index("pose", pose, counts.visible.cols());
 }
 
-bool EvidenceCounts::admissible(int change, int pose) const {
+double ratio(int visible, int total) {
+    return total == 0 ? 0.0 : static_cast<double>(visible) / total;
+}
+
+}  // namespace
+
+double EvidenceCounts::visibility(std::int64_t change, std::int64_t pose) const {
+    check_cell(*this, change, pose);
+    return ratio(visible(change, pose), total(change, pose));
+}
+
+bool EvidenceCounts::admissible(std::int64_t change, std::int64_t pose) const {
+    check_cell(*this, change, pose);
     return is_admissible_count(visible(change, pose), total(change, pose));
 }
 
 Eigen::MatrixXd EvidenceCounts::visibility() const {
     Eigen::MatrixXd v(visible.rows(), visible.cols());
-    for (int p = 0; p < poses(); ++p) {
-        for (int c = 0; c < changes(); ++c) v(c, p) = visibility(c, p);
+    for (Eigen::Index p = 0; p < visible.cols(); ++p) {
+        for (Eigen::Index c = 0; c < visible.rows(); ++c)
+            v(c, p) = ratio(visible(c, p), total(c, p));
     }
     return v;
 }

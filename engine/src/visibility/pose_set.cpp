@@ -1,5 +1,7 @@
 #include "deltaseek/pose_set.h"
 
+#include "deltaseek/error.h"
+
 namespace deltaseek {
 
 PoseSet build_pose_set(CandidateSet candidates, const Robot& robot) {
@@ -27,15 +29,19 @@ const std::vector<SensorPose>& PoseSet::poses(Sensor sensor) const {
     return sensor == Sensor::kChassis ? chassis : wrist;
 }
 
-int PoseSet::column(Sensor sensor, int viewpoint) const {
-    return sensor == Sensor::kChassis ? viewpoints.at(viewpoint).base_pose
-                                      : wrist_column.at(viewpoint);
+int PoseSet::column(Sensor sensor, std::int64_t viewpoint) const {
+    check_index("viewpoint", viewpoint, static_cast<std::int64_t>(viewpoints.size()));
+    const auto v = static_cast<std::size_t>(viewpoint);
+    return sensor == Sensor::kChassis ? viewpoints[v].base_pose : wrist_column[v];
 }
 
-std::vector<Eigen::Isometry3d> PoseSet::cameras(Sensor sensor) const {
+std::vector<Eigen::Isometry3d> PoseSet::cameras(Sensor sensor, CameraFrame frame) const {
     std::vector<Eigen::Isometry3d> out;
     out.reserve(poses(sensor).size());
-    for (const SensorPose& pose : poses(sensor)) out.push_back(pose.world_from_camera);
+    for (const SensorPose& pose : poses(sensor)) {
+        out.push_back(frame == CameraFrame::kLink ? pose.world_from_camera
+                                                  : to_optical(pose.world_from_camera));
+    }
     return out;
 }
 

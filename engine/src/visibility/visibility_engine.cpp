@@ -160,18 +160,19 @@ CountMatrix VisibilityEngine::visible_samples(std::span<const SurfaceSamples> ta
                                                    stats);
 }
 
-SurfaceSamples VisibilityEngine::element_samples(int element) const {
-    return element_target_samples(impl_->elements.at(element),
-                                  impl_->geometry_ids.at(element),
-                                  impl_->files.at(element));
+SurfaceSamples VisibilityEngine::element_samples(std::int64_t element) const {
+    check_index("element", element, element_count());
+    return element_target_samples(impl_->elements[element], impl_->geometry_ids[element],
+                                  impl_->files[element]);
 }
 
 const TriangleMesh& VisibilityEngine::mesh_file(const std::string& path) const {
     return impl_->file(path);
 }
 
-int VisibilityEngine::geometry_id(int element) const {
-    return impl_->geometry_ids.at(element);
+int VisibilityEngine::geometry_id(std::int64_t element) const {
+    check_index("element", element, element_count());
+    return impl_->geometry_ids[element];
 }
 
 int VisibilityEngine::element_count() const {
