@@ -487,7 +487,8 @@ void bind_results(py::module_& m) {
         m, "PoseSet",
         "The candidate sensor poses of a scene (docs/model.md sections 4 and 7). Camera "
         "poses are world_from_camera, (N, 4, 4) float64, C order, metres; camera body "
-        "frame +x optical axis, +y left, +z up.")
+        "frame: the link frame, +x optical axis, +y left, +z up (poses(sensor, "
+        "frame='optical') for the optical frame, docs/frames.md).")
         .def_readonly("chassis", &PoseSetArrays::chassis,
                       "chassis camera poses, (B, 4, 4): column b is base pose b")
         .def_readonly("wrist", &PoseSetArrays::wrist,
