@@ -51,6 +51,26 @@ else()
                   "python3-yaml): the SDF world test is left out")
 endif()
 
+# Every reference-schema YAML deltaseek writes (storey, 100 scenarios, ground truths,
+# the ERS scenario, an import) reads back through PyYAML to the numbers written:
+# Debian's python3-yaml, the PyYAML the reference's tools read these files with.
+find_program(DELTASEEK_YAML_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(DELTASEEK_YAML_PYTHON)
+  execute_process(COMMAND ${DELTASEEK_YAML_PYTHON} -c "import yaml"
+    RESULT_VARIABLE deltaseek_system_pyyaml_missing OUTPUT_QUIET ERROR_QUIET)
+endif()
+if(DELTASEEK_YAML_PYTHON AND NOT deltaseek_system_pyyaml_missing)
+  add_test(NAME PyYaml.GeneratedFilesReadBackAsNumbers
+    COMMAND ${DELTASEEK_YAML_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/generate/check_pyyaml_reads.py
+            $<TARGET_FILE:deltaseek_cli> ${PROJECT_SOURCE_DIR}
+            ${PROJECT_SOURCE_DIR}/../shared/reference/deltaseek
+            ${CMAKE_CURRENT_BINARY_DIR}/pyyaml_reads)
+  set_tests_properties(PyYaml.GeneratedFilesReadBackAsNumbers PROPERTIES TIMEOUT 300)
+else()
+  message(WARNING "deltaseek: /usr/bin/python3 with PyYAML not found (apt-get install "
+                  "python3-yaml): the PyYAML read-back test is left out")
+endif()
+
 # A short run of the mutation campaign (docs/hardening.md): 60 mutated cases of each
 # input kind (10 of the ERS file) must all be refused or read cleanly, with no crash,
 # hang, out-of-memory, garbage accepted or badly formed message.

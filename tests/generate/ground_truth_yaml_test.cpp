@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include "deltaseek/scenario.h"
 #include "deltaseek/scene_bundle.h"
+#include "test_elements.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -181,6 +183,25 @@ deviations:
     EXPECT_TRUE(d[2]["actual_pose"].IsNull());
     EXPECT_TRUE(d[2]["actual_geometry"].IsNull());
     EXPECT_EQ(d[2]["reference_geometry"]["size"][0].Scalar(), "1.0");
+}
+
+// A turn of 4e-06 rad (storey 1, seed 6): the magnitude round(4e-06, 9) and the
+// actual rpy as PyYAML writes them (4.0e-06; a bare 4e-06 is a string to PyYAML).
+TEST(GroundTruth, NumbersAsPyYamlWritesThem) {
+    Scene nominal;
+    nominal.elements = {test::box_element("wall", {0, 0, 1}, {4, 0.2, 2})};
+    Scenario scenario;
+    scenario.id = "small";
+    Change turn;
+    turn.id = "r";
+    turn.type = ChangeType::kRotated;
+    turn.target = "wall";
+    turn.rotation = {4e-06, 0.0, 0.0};
+    scenario.changes = {turn};
+    const Scene actual = apply_scenario(nominal, scenario);
+    const std::string text = ground_truth_yaml(nominal, scenario, actual);
+    EXPECT_NE(text.find("    magnitude: 4.0e-06\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("      rpy:\n        - 4.0e-06\n"), std::string::npos) << text;
 }
 
 TEST(GroundTruth, MeshFilesAreNamedRelativeToTheOutputFolder) {

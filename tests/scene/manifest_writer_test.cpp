@@ -70,6 +70,60 @@ TEST(ManifestWriter, RoundTripsThroughTheReader) {
 
 // Whatever the reader accepted reads back bit for bit: the shipped scene, and small
 // values that 9 decimals would round (1e-308 used to come out as 0.0).
+// round(x, 9) as PyYAML writes it: python3 -c "import yaml; print(yaml.safe_dump(
+// [round(x, 9) for x in (5e-05, -7e-08, 2.0, 1.5e-06, 2.796055385123)]))" prints
+// 5.0e-05, -7.0e-08, 2.0, 1.5e-06, 2.796055385; a value under 1e-3 that 9 decimals
+// would change keeps all its digits (1.2345678e-05).
+TEST(ManifestWriter, NumbersAsPyYamlWritesThem) {
+    Scene s = sample_scene();
+    s.elements.resize(1);
+    s.elements[0].pose.rpy = {5e-05, -7e-08, -0.0};
+    s.elements[0].geometry.size = {2.0, 1.5e-06, 1.2345678e-05};
+    const std::string text = manifest_yaml(s);
+    EXPECT_NE(
+        text.find("      rpy:\n        - 5.0e-05\n        - -7.0e-08\n        - 0.0\n"),
+        std::string::npos)
+        << text;
+    EXPECT_NE(
+        text.find(
+            "      size:\n        - 2.0\n        - 1.5e-06\n        - 1.2345678e-05\n"),
+        std::string::npos)
+        << text;
+    EXPECT_NE(text.find("    - 2.796055385\n"), std::string::npos) << text;
+    const std::string path = test::write_temp_file("writer/small.yaml", text);
+    const Scene back = load_manifest(path);
+    ASSERT_EQ(back.elements.size(), 1u);
+    EXPECT_EQ(back.elements[0].pose.rpy, Eigen::Vector3d(5e-05, -7e-08, 0.0));
+    EXPECT_EQ(back.elements[0].geometry.size, s.elements[0].geometry.size);
+}
+
+// yaml-cpp writes these plain; PyYAML would read them as an int, a float, a bool and
+// a date (python3 -c "import yaml; print(yaml.safe_dump(['1200', '4.5', 'yes',
+// '2001-12-14']))" quotes each as '1200'), so they are quoted; 1e5 is a string to
+// PyYAML (no dot) and stays plain.
+TEST(ManifestWriter, StringsPyYamlWouldReadAsOtherValuesAreQuoted) {
+    Scene s = sample_scene();
+    s.elements.resize(1);
+    s.elements[0].id = "4.5";
+    s.elements[0].name = "1200";
+    s.elements[0].ifc_class = "yes";
+    s.world_name = "2001-12-14";
+    s.frame_id = "1e5";
+    const std::string text = manifest_yaml(s);
+    for (const char* line : {"- id: '4.5'\n", "  name: '1200'\n", "  ifc_class: 'yes'\n",
+                             "  name: '2001-12-14'\n", "  frame_id: 1e5\n"}) {
+        EXPECT_NE(text.find(line), std::string::npos) << line << text;
+    }
+    const std::string path = test::write_temp_file("writer/strings.yaml", text);
+    const Scene back = load_manifest(path);
+    ASSERT_EQ(back.elements.size(), 1u);
+    EXPECT_EQ(back.elements[0].id, "4.5");
+    EXPECT_EQ(back.elements[0].name, "1200");
+    EXPECT_EQ(back.elements[0].ifc_class, "yes");
+    EXPECT_EQ(back.world_name, "2001-12-14");
+    EXPECT_EQ(back.frame_id, "1e5");
+}
+
 TEST(ManifestWriter, WhatTheReaderAcceptedReadsBackExactly) {
     Scene s = load_manifest(test::hall_b_dir() + "/nominal.yaml");
     Element& small = s.elements.front();
@@ -87,7 +141,7 @@ TEST(ManifestWriter, WhatTheReaderAcceptedReadsBackExactly) {
     }
     const std::string text = manifest_yaml(s);
     EXPECT_NE(text.find("- 1.234567e-06\n"), std::string::npos) << text;
-    EXPECT_NE(text.find("- 0.000025\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("- 2.5e-05\n"), std::string::npos) << text;  // PyYAML's form
     EXPECT_NE(text.find("- -3.3e-10\n"), std::string::npos) << text;
 }
 

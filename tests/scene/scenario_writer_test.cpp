@@ -195,6 +195,40 @@ deviations:
 )");
 }
 
+// A value with no dot in its repr gets ".0" before the exponent, as
+//   python3 -c "import yaml; print(yaml.safe_dump([4e-06, -2e-06, 1e-07, -1e-05]))"
+// prints it: PyYAML (YAML 1.1) reads a bare 4e-06 as the string '4e-06'. The
+// rotation 4e-06 is that of `generate scenario` on storey 1, seed 6.
+TEST(ScenarioWriter, NumbersAsPyYamlWritesThem) {
+    Scenario s;
+    s.id = "small";
+    Change c;
+    c.id = "r";
+    c.type = ChangeType::kRotated;
+    c.target = "wall";
+    c.severity = 1.0;
+    c.rotation = {4e-06, -2e-06, 0.0};
+    s.changes.push_back(c);
+    c.id = "d";
+    c.type = ChangeType::kDisplaced;
+    c.target = "column";
+    c.translation = {1e-07, -1e-05, -0.0};
+    s.changes.push_back(c);
+    const std::string text = scenario_yaml(s);
+    EXPECT_NE(
+        text.find("  severity: 1.0\n  rotation:\n  - 4.0e-06\n  - -2.0e-06\n  - 0.0\n"),
+        std::string::npos)
+        << text;
+    EXPECT_NE(text.find("  translation:\n  - 1.0e-07\n  - -1.0e-05\n  - -0.0\n"),
+              std::string::npos)
+        << text;
+    const std::string path = test::write_temp_file("scenario_writer/small.yaml", text);
+    const Scenario read = load_scenario(path, nominal());
+    ASSERT_EQ(read.changes.size(), 2u);
+    EXPECT_EQ(read.changes[0].rotation, s.changes[0].rotation);
+    EXPECT_EQ(read.changes[1].translation, s.changes[1].translation);
+}
+
 TEST(ScenarioWriter, NoDeviationsIsAnEmptyFlowList) {
     Scenario s;
     s.id = "none";

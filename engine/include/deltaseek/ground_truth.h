@@ -8,7 +8,7 @@
 namespace deltaseek {
 
 // The ground truth of a change scenario (reference-pipeline §1), as YAML with the
-// reference's key order and CPython's number repr: schema_version, scenario_id, seed,
+// reference's key order and PyYAML's floats (4.0e-06): schema_version, scenario_id, seed,
 // frame_id, source (the manifest's block), summary{nominal_element_count,
 // actual_element_count, deviation_count} and discrepancies[] in scenario order, each
 // {id, type, element_id, element_class, severity, class (only when the change has

@@ -7,6 +7,7 @@
 
 #include "deltaseek/sdf_world.h"
 #include "io/python_repr.h"
+#include "io/pyyaml_scalar.h"
 #include "scene/scene_emit_yaml.h"
 
 namespace deltaseek {
@@ -45,7 +46,7 @@ void emit_pose_or_null(YAML::Emitter& out, const Element* element) {
         out << YAML::Null;
         return;
     }
-    yaml_emit::emit_pose(out, element->pose, python_repr);
+    yaml_emit::emit_pose(out, element->pose, pyyaml_float);
 }
 
 void emit_geometry_or_null(YAML::Emitter& out, const Element* element,
@@ -57,7 +58,7 @@ void emit_geometry_or_null(YAML::Emitter& out, const Element* element,
     Geometry geometry = element->geometry;
     if (geometry.type == GeometryType::kMesh)
         geometry.mesh_file = mesh_uri(geometry.mesh_file, out_dir);
-    yaml_emit::emit_geometry(out, geometry, python_repr);
+    yaml_emit::emit_geometry(out, geometry, pyyaml_float);
 }
 
 void emit_discrepancy(YAML::Emitter& out, const Change& change, const Scene& nominal,
@@ -70,16 +71,16 @@ void emit_discrepancy(YAML::Emitter& out, const Change& change, const Scene& nom
     std::string element_class = either != nullptr ? either->ifc_class : "";
     if (element_class.empty()) element_class = kDefaultIfcClass;
     out << YAML::BeginMap;
-    out << YAML::Key << "id" << YAML::Value << change.id;
-    out << YAML::Key << "type" << YAML::Value << to_string(change.type);
-    out << YAML::Key << "element_id" << YAML::Value << change.target;
-    out << YAML::Key << "element_class" << YAML::Value << element_class;
-    out << YAML::Key << "severity" << YAML::Value << python_repr(change.severity);
+    yaml_emit::emit_text(out, "id", change.id);
+    yaml_emit::emit_text(out, "type", to_string(change.type));
+    yaml_emit::emit_text(out, "element_id", change.target);
+    yaml_emit::emit_text(out, "element_class", element_class);
+    out << YAML::Key << "severity" << YAML::Value << pyyaml_float(change.severity);
     // The reference writes `class` only when the scenario gives one (its ERS ground
     // truth has none, its Hall B ablation one has them, after severity).
     if (!change.observability_class.empty())
-        out << YAML::Key << "class" << YAML::Value << change.observability_class;
-    out << YAML::Key << "magnitude" << YAML::Value << python_repr(magnitude(change));
+        yaml_emit::emit_text(out, "class", change.observability_class);
+    out << YAML::Key << "magnitude" << YAML::Value << pyyaml_float(magnitude(change));
     out << YAML::Key << "reference_pose" << YAML::Value;
     emit_pose_or_null(out, reference);
     out << YAML::Key << "actual_pose" << YAML::Value;
@@ -101,11 +102,11 @@ std::string ground_truth_yaml(const Scene& nominal, const Scenario& scenario,
     out.SetIndent(2);
     out << YAML::BeginMap;
     out << YAML::Key << "schema_version" << YAML::Value << 1;
-    out << YAML::Key << "scenario_id" << YAML::Value << scenario.id;
+    yaml_emit::emit_text(out, "scenario_id", scenario.id);
     out << YAML::Key << "seed" << YAML::Value << scenario.seed;
-    out << YAML::Key << "frame_id" << YAML::Value << nominal.frame_id;
+    yaml_emit::emit_text(out, "frame_id", nominal.frame_id);
     out << YAML::Key << "source" << YAML::Value;
-    yaml_emit::emit_source(out, nominal.source, python_repr);
+    yaml_emit::emit_source(out, nominal.source, pyyaml_float);
     out << YAML::Key << "summary" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "nominal_element_count" << YAML::Value << nominal.elements.size();
     out << YAML::Key << "actual_element_count" << YAML::Value << actual.elements.size();

@@ -17,8 +17,8 @@ std::string manifest_yaml(const Scene& scene) {
     out << YAML::Key << "source" << YAML::Value;
     yaml_emit::emit_source(out, scene.source, manifest_number);
     out << YAML::Key << "world" << YAML::Value << YAML::BeginMap;
-    out << YAML::Key << "name" << YAML::Value << scene.world_name;
-    out << YAML::Key << "frame_id" << YAML::Value << scene.frame_id;
+    yaml_emit::emit_text(out, "name", scene.world_name);
+    yaml_emit::emit_text(out, "frame_id", scene.frame_id);
     out << YAML::Key << "gravity" << YAML::Value;
     yaml_emit::emit_vector(out, scene.gravity, manifest_number);
     out << YAML::EndMap;

@@ -1,9 +1,9 @@
 #include "scene/scene_emit_yaml.h"
 
-#include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+
+#include "io/python_repr.h"
+#include "io/pyyaml_scalar.h"
 
 namespace deltaseek::yaml_emit {
 namespace {
@@ -18,20 +18,19 @@ void emit_numbers(YAML::Emitter& out, const Vector& values, NumberFormat number)
 }  // namespace
 
 // Values a person wrote (at most 9 decimals) read back exactly. A computed value keeps
-// the reference layout's 9 decimals when it is at least 1e-3 in size (the rounding
-// moves it by at most 5e-10, a relative 5e-7); a smaller one is written in the
-// shortest form that reads back exactly, so no small size is rounded to 0.
+// the reference layout's 9 decimals (round(x, 9)) when it is at least 1e-3 in size
+// (the rounding moves it by at most 5e-10, a relative 5e-7); a smaller one keeps all
+// its digits, so no small size is rounded to 0. Either is written as PyYAML writes it.
 std::string manifest_number(double value) {
-    char text[64];
-    std::snprintf(text, sizeof text, "%.9f", value);
-    if (std::strtod(text, nullptr) != value && std::abs(value) < 1e-3) {
-        const auto end = std::to_chars(text, text + sizeof text, value).ptr;
-        return std::string(text, end);
-    }
-    std::string s = text;
-    while (s.size() > 2 && s.back() == '0' && s[s.size() - 2] != '.') s.pop_back();
-    if (s == "-0.0") s = "0.0";
-    return s;
+    const double rounded = python_round(value, 9);
+    if (rounded != value && std::abs(value) < 1e-3) return pyyaml_float(value);
+    return pyyaml_float(rounded == 0.0 ? 0.0 : rounded);  // no -0.0
+}
+
+void emit_text(YAML::Emitter& out, const char* key, const std::string& text) {
+    out << YAML::Key << key << YAML::Value;
+    if (!text.empty() && !pyyaml_reads_as_string(text)) out << YAML::SingleQuoted;
+    out << text;
 }
 
 void emit_vector(YAML::Emitter& out, const Eigen::Vector3d& values, NumberFormat number) {
@@ -40,21 +39,19 @@ void emit_vector(YAML::Emitter& out, const Eigen::Vector3d& values, NumberFormat
 
 void emit_source(YAML::Emitter& out, const SceneSource& s, NumberFormat number) {
     out << YAML::BeginMap;
-    out << YAML::Key << "type" << YAML::Value << s.type;
+    emit_text(out, "type", s.type);
     // An IFC import writes every field of the reference's IFC manifests; a synthetic
     // scene (generate storey) writes those of the reference's storey generator.
     const bool from_ifc = s.type == "ifc" || !s.file.empty() || !s.ifc_schema.empty();
     if (from_ifc) {
-        out << YAML::Key << "file" << YAML::Value << s.file;
-        out << YAML::Key << "ifc_schema" << YAML::Value << s.ifc_schema;
+        emit_text(out, "file", s.file);
+        emit_text(out, "ifc_schema", s.ifc_schema);
     }
-    if (!s.generator.empty())
-        out << YAML::Key << "generator" << YAML::Value << s.generator;
+    if (!s.generator.empty()) emit_text(out, "generator", s.generator);
     if (s.seed) out << YAML::Key << "seed" << YAML::Value << *s.seed;
-    out << YAML::Key << "units" << YAML::Value << s.units;
-    out << YAML::Key << "geometry_approximation" << YAML::Value
-        << s.geometry_approximation;
-    if (!s.layout.empty()) out << YAML::Key << "layout" << YAML::Value << s.layout;
+    emit_text(out, "units", s.units);
+    emit_text(out, "geometry_approximation", s.geometry_approximation);
+    if (!s.layout.empty()) emit_text(out, "layout", s.layout);
     if (from_ifc || !s.origin_offset.isZero()) {
         out << YAML::Key << "origin_offset" << YAML::Value;
         emit_numbers(out, s.origin_offset, number);
@@ -65,7 +62,7 @@ void emit_source(YAML::Emitter& out, const SceneSource& s, NumberFormat number) 
     }
     if (s.room) {
         out << YAML::Key << "room" << YAML::Value << YAML::BeginMap;
-        out << YAML::Key << "id" << YAML::Value << s.room->id;
+        emit_text(out, "id", s.room->id);
         out << YAML::Key << "bounds" << YAML::Value;
         emit_numbers(out, s.room->bounds, number);
         out << YAML::Key << "z_range" << YAML::Value;
@@ -73,7 +70,7 @@ void emit_source(YAML::Emitter& out, const SceneSource& s, NumberFormat number) 
         out << YAML::Key << "parent_elements" << YAML::Value << s.room->parent_elements;
         out << YAML::EndMap;
     }
-    if (!s.notes.empty()) out << YAML::Key << "notes" << YAML::Value << s.notes;
+    if (!s.notes.empty()) emit_text(out, "notes", s.notes);
     out << YAML::EndMap;
 }
 
@@ -88,14 +85,14 @@ void emit_pose(YAML::Emitter& out, const Pose& pose, NumberFormat number) {
 
 void emit_geometry(YAML::Emitter& out, const Geometry& g, NumberFormat number) {
     out << YAML::BeginMap;
-    out << YAML::Key << "type" << YAML::Value << to_string(g.type);
+    emit_text(out, "type", to_string(g.type));
     switch (g.type) {
         case GeometryType::kBox:
         case GeometryType::kMesh:
             out << YAML::Key << "size" << YAML::Value;
             emit_numbers(out, g.size, number);
             if (g.type == GeometryType::kMesh) {
-                out << YAML::Key << "file" << YAML::Value << g.mesh_file;
+                emit_text(out, "file", g.mesh_file);
             }
             break;
         case GeometryType::kCylinder:
@@ -111,9 +108,9 @@ void emit_geometry(YAML::Emitter& out, const Geometry& g, NumberFormat number) {
 
 void emit_element(YAML::Emitter& out, const Element& e, NumberFormat number) {
     out << YAML::BeginMap;
-    out << YAML::Key << "id" << YAML::Value << e.id;
-    out << YAML::Key << "ifc_class" << YAML::Value << e.ifc_class;
-    out << YAML::Key << "name" << YAML::Value << e.name;
+    emit_text(out, "id", e.id);
+    emit_text(out, "ifc_class", e.ifc_class);
+    emit_text(out, "name", e.name);
     out << YAML::Key << "pose" << YAML::Value;
     emit_pose(out, e.pose, number);
     out << YAML::Key << "geometry" << YAML::Value;

@@ -8,12 +8,18 @@
 
 namespace deltaseek::yaml_emit {
 
-// How a number is written: the manifest writer's 9 decimals (manifest_number) or
-// CPython's repr (python_repr, for the ground truth the reference writes in Python).
+// How a number is written: the manifest writer's 9 decimals (manifest_number) or all
+// its digits (pyyaml_float, for the ground truth); both as PyYAML writes a float.
 using NumberFormat = std::string (*)(double);
 
-// 9 decimals, trailing zeros dropped but one kept (manifest_writer.h).
+// round(value, 9) as PyYAML writes it: 9 decimals, trailing zeros dropped but one
+// kept; 5e-05 as 5.0e-05 (manifest_writer.h).
 std::string manifest_number(double value);
+
+// `key: text`, the string written so that PyYAML reads back the same string:
+// yaml-cpp quotes for syntax only and writes 123, 1.5, yes or 2001-12-14 plain,
+// which PyYAML reads as a number, a bool or a date; those are single-quoted here.
+void emit_text(YAML::Emitter& out, const char* key, const std::string& text);
 
 // The blocks of a manifest, shared by the manifest writer and the ground-truth writer
 // so the two cannot drift: source{...}, pose{xyz, rpy}, geometry{type, ...} and one
