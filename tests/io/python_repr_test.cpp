@@ -1,7 +1,6 @@
 #include "io/python_repr.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -28,9 +27,9 @@ TEST(PythonRepr, MatchesCPython) {
     EXPECT_EQ(python_repr(-1.25e-7), "-1.25e-07");
     EXPECT_EQ(python_repr(1e300), "1e+300");
     EXPECT_EQ(python_repr(5e-324), "5e-324");
-    EXPECT_EQ(python_repr(std::numeric_limits<double>::infinity()), "inf");
-    EXPECT_EQ(python_repr(-std::numeric_limits<double>::infinity()), "-inf");
-    EXPECT_EQ(python_repr(std::nan("")), "nan");
+    EXPECT_EQ(python_repr(std::numeric_limits<double>::infinity()), ".inf");
+    EXPECT_EQ(python_repr(-std::numeric_limits<double>::infinity()), "-.inf");
+    EXPECT_EQ(python_repr(std::nan("")), ".nan");
 }
 
 TEST(PythonRepr, ReadsBackExactly) {

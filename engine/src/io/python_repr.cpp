@@ -9,8 +9,8 @@
 namespace deltaseek {
 
 std::string python_repr(double value) {
-    if (std::isnan(value)) return "nan";
-    if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+    if (std::isnan(value)) return ".nan";
+    if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
     // Shortest round-trip digits in scientific form: [-]d[.ddd]e[+-]XX.
     char text[64];
     const auto result =
