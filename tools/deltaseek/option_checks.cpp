@@ -12,7 +12,7 @@
 namespace deltaseek::cli {
 namespace {
 
-std::string got(const std::string& text) { return ", got '" + text + "'"; }
+std::string got(const std::string& text) { return ", got " + quote_value(text); }
 
 // The whole text as a double (strtod: "nan", "inf" and overflow to inf included).
 std::optional<double> parse_number(const std::string& text) {
@@ -90,7 +90,7 @@ Share shard_named(const std::string& text) {
     const auto fail = [&text]() -> Share {
         throw InputError("--shard",
                          "must be K/N with 1 <= K <= N <= " + std::to_string(kMaxShards) +
-                             ", got '" + text + "'");
+                             ", got " + quote_value(text));
     };
     const std::size_t slash = text.find('/');
     if (slash == std::string::npos) return fail();

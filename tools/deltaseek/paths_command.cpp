@@ -1,4 +1,6 @@
 // deltaseek paths: drivable versus straight-line distance between candidate positions.
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -7,6 +9,7 @@
 #include "progress.h"
 #include "scene_options.h"
 #include "text_output.h"
+#include "work_limits.h"
 
 namespace deltaseek::cli {
 namespace {
@@ -20,7 +23,10 @@ struct PathsOptions {
 void run(const PathsOptions& options) {
     ProgressLine progress(progress_wanted(options.scene.quiet, stderr_is_terminal()));
     const Inputs inputs = load_inputs(options.scene);
-    const CandidateOptions candidate = candidate_options(options.scene, inputs);
+    CandidateOptions candidate = candidate_options(options.scene, inputs);
+    // Only the positions count here (--yaws changes nothing): the pairs are checked
+    // below against --max-pairs, with the estimate.
+    candidate.max_base_poses = std::numeric_limits<std::int64_t>::max();
     const CandidateSet candidates = generate_candidates(inputs.scene.nominal, candidate);
     require_candidates(candidates, candidate, options.scene, inputs);
     progress.note("paths: occupancy grid", 0.0);
@@ -28,6 +34,8 @@ void run(const PathsOptions& options) {
     grid.resolution = options.resolution;
     grid.inflation = inputs.robot.circumscribed_radius;
     const OccupancyGrid occupancy(inputs.scene.nominal, grid);
+    require_pairs_within("paths", static_cast<std::int64_t>(candidates.positions.size()),
+                         occupancy.cell_count(), options.scene.max_pairs);
     const DrivableDistance distance(occupancy);
     PathStatisticsOptions statistics{.threads = thread_count(options.threads)};
     if (progress.enabled()) {
@@ -96,6 +104,8 @@ void setup(CLI::App& app) {
         ->capture_default_str()
         ->check(positive_in_range(0.01, 10.0));
     add_threads_option(*command, options->threads);
+    options->scene.max_pairs = kDefaultMaxPairs;
+    add_max_pairs_option(*command, options->scene.max_pairs);
     add_out_file_option(*command, options->scene.out);
     add_quiet_option(*command, options->scene.quiet);
     command->callback([options] { run(*options); });

@@ -1,7 +1,9 @@
 #include "scene_options.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <iostream>
+#include <limits>
 #include <thread>
 
 #include "option_checks.h"
@@ -143,6 +145,28 @@ void require_candidates(const CandidateSet& candidates, const CandidateOptions& 
         } else if (scene.manifest.empty()) {
             where = (scene.scene_dir.empty() ? default_scene_dir() : scene.scene_dir) +
                     "/scene.yaml";
+        }
+    }
+    if (options.room && !inputs.scene.nominal.elements.empty()) {
+        // The candidate grid spans the element centres +- grid_margin: a rectangle
+        // beside it holds no grid point at all, obstacles or not.
+        Eigen::Vector2d lo =
+            Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+        Eigen::Vector2d hi = -lo;
+        for (const Element& e : inputs.scene.nominal.elements) {
+            lo = lo.cwiseMin(e.pose.xyz.head<2>());
+            hi = hi.cwiseMax(e.pose.xyz.head<2>());
+        }
+        lo.array() -= options.grid_margin;
+        hi.array() += options.grid_margin;
+        const std::array<double, 4>& r = *options.room;
+        if (r[2] < lo.x() || r[0] > hi.x() || r[3] < lo.y() || r[1] > hi.y()) {
+            char extent[160];
+            std::snprintf(extent, sizeof extent, "x %.2f to %.2f, y %.2f to %.2f m",
+                          lo.x(), hi.x(), lo.y(), hi.y());
+            throw InputError(where, area + " lies outside the scene's extent (" + extent +
+                                        ", where the candidate grid lies): no candidate "
+                                        "position there");
         }
     }
     throw InputError(where, "no free candidate position in " + area +

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct SceneOptions {
     bool json = false;
     std::string out;  // --out FILE where a command writes one document
     bool quiet = false;
+    // --max-poses, --max-pairs (work_limits.h): the command sets its default.
+    std::int64_t max_poses = 0;
+    std::int64_t max_pairs = 0;
 };
 
 void add_scene_options(CLI::App& command, SceneOptions& options);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -14,6 +15,7 @@
 #include "option_checks.h"
 #include "progress.h"
 #include "scene_options.h"
+#include "work_limits.h"
 
 namespace deltaseek::cli {
 namespace {
@@ -43,10 +45,35 @@ void run(const StudyCommandOptions& options) {
         study_options.candidates.start_hint = {options.start[0], options.start[1]};
     }
     // The study would refuse an empty set too; this says why, as the other commands do
-    // (generating the set is cheap beside the study).
-    require_candidates(
-        generate_candidates(inputs.scene.nominal, study_options.candidates),
-        study_options.candidates, options.scene, inputs);
+    // (generating the set is cheap beside the study), and what the set would cost
+    // before the study holds anything per pose or per pair.
+    {
+        CandidateOptions counted = study_options.candidates;
+        counted.max_base_poses = std::numeric_limits<std::int64_t>::max();
+        const CandidateSet candidates =
+            generate_candidates(inputs.scene.nominal, counted);
+        require_candidates(candidates, counted, options.scene, inputs);
+        const auto positions = static_cast<std::int64_t>(candidates.positions.size());
+        const std::int64_t bases = candidates.base_pose_count();
+        const double poses = static_cast<double>(bases);
+        require_poses_within(
+            "study", positions, bases, options.scene.max_poses,
+            "about " + bytes_text(poses * kStudyBytesPerBasePose) + " held, " +
+                hours_text(poses / kMeasuredStudyBasePosesPerSecond) +
+                " at the measured " + count_text(kMeasuredStudyBasePosesPerSecond) +
+                " base poses/s");
+        OccupancyGridOptions grid_options;
+        grid_options.inflation = study_options.candidates.inflation;
+        OccupancyGrid occupancy(inputs.scene.nominal, grid_options);
+        require_pairs_within("study", positions, occupancy.cell_count(),
+                             options.scene.max_pairs);
+        // A start the user gives must lie in the scene, by compare's rule: never
+        // snapped to the nearest candidate from far outside.
+        if (options.start.size() == 2) {
+            require_free_start(DrivableDistance(std::move(occupancy)),
+                               study_options.candidates.start_hint, "--start");
+        }
+    }
     study_options.route.budget =
         options.budget > 0.0 ? options.budget : inputs.scene.defaults.budget;
     if (options.config != "all") {
@@ -187,6 +214,10 @@ void setup(CLI::App& app) {
         ->capture_default_str()
         ->check(positive_in_range(0.01, 180.0));
     add_threads_option(*command, options->threads);
+    options->scene.max_poses = kDefaultStudyMaxPoses;
+    add_max_poses_option(*command, options->scene.max_poses);
+    options->scene.max_pairs = kDefaultStudyMaxPairs;
+    add_max_pairs_option(*command, options->scene.max_pairs);
     add_backend_option(*command, options->backend);
     add_camera_option(*command, options->camera);
     command->add_flag("--quiet", options->quiet,

@@ -353,7 +353,31 @@ def cli_cases():
                 values = (good * 2)[:n]
                 cases.append(("%s %s with %d values" % (command, option, n),
                               tail + [option] + values, True))
+    # Legal but heavy requests (issue 19 section 3): each must finish within the heavy
+    # address-space limit (--heavy-mem-gb, 1 GB) and the timeout, or be refused at once
+    # with one line and exit 2. Never "must reject": they are valid requests.
+    for tail in HEAVY:
+        cases.append(("heavy: " + " ".join(tail), list(tail), False))
     return cases
+
+
+# The heavy requests: the candidate grid at its densest (--spacing 0.01), many yaws at a
+# fine grid, and the finest occupancy grid, for every command that grows with them.
+HEAVY = [
+    ["poses", "--yaws", "360", "--spacing", "0.05"],
+    ["poses", "--spacing", "0.01"],
+    ["poses", "--yaws", "360", "--spacing", "0.05", "--json", "--out", "@OUT@.json"],
+    ["poses", "--spacing", "0.01", "--json", "--out", "@OUT@.json"],
+    ["paths", "--spacing", "0.01"],
+    ["paths", "--yaws", "360", "--spacing", "0.05"],
+    ["paths", "--spacing", "0.05"],
+    ["paths", "--resolution", "0.01"],
+    ["study", "--spacing", "0.01", "--quiet", "--json"],
+    ["study", "--yaws", "360", "--spacing", "0.05", "--quiet", "--json"],
+    ["study", "--spacing", "0.1", "--quiet", "--json"],
+    ["study", "--yaws", "360", "--quiet", "--json"],
+    ["study", "--spacing", "0.25", "--yaws", "360", "--quiet", "--json"],
+]
 
 
 def strip_option(base, option, count):
@@ -403,13 +427,14 @@ def cli_must_reject(sort, values):
 _STATE = {}
 
 
-def worker_init(cli, timeout, mem_bytes, ers_path):
-    _STATE.update(cli=cli, timeout=timeout, mem=mem_bytes, ers_path=ers_path)
+def worker_init(cli, timeout, mem_bytes, ers_path, heavy_mem_bytes=0):
+    _STATE.update(cli=cli, timeout=timeout, mem=mem_bytes, ers_path=ers_path,
+                  heavy_mem=heavy_mem_bytes)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def limit_memory():
-    mem = _STATE.get("mem")
+    mem = _STATE.get("case_mem") or _STATE.get("mem")
     if mem:
         resource.setrlimit(resource.RLIMIT_AS, (mem, mem))
     resource.setrlimit(resource.RLIMIT_CORE, (0, 0))
@@ -568,7 +593,14 @@ def run_case(job):
     work = tempfile.mkdtemp(prefix="ds-campaign-")
     try:
         args, files, mutation, must = make_case(kind, seed, index, work)
-        result = run(_STATE["cli"], args, _STATE["timeout"])
+        # A heavy request runs under the bound every command keeps (1 GB): a command
+        # that needs more runs out of address space there (the oom column).
+        heavy = kind == "cli" and mutation.startswith("heavy:")
+        _STATE["case_mem"] = _STATE.get("heavy_mem") if heavy else None
+        try:
+            result = run(_STATE["cli"], args, _STATE["timeout"])
+        finally:
+            _STATE["case_mem"] = None
         produced = ""
         reread = None
         out = os.path.join(work, "out")
@@ -648,6 +680,9 @@ def main():
     parser.add_argument("--timeout", type=float, default=20.0, help="seconds per case")
     parser.add_argument("--mem-gb", type=float, default=4.0,
                         help="address-space limit per case (0: none; use 0 under ASan)")
+    parser.add_argument("--heavy-mem-gb", type=float, default=1.0,
+                        help="address-space limit of the heavy requests of the CLI kind "
+                             "(the bound of issue 19; 0: as --mem-gb)")
     parser.add_argument("--ers", default=None, help="ERS_B_STRUCT.ifc")
     parser.add_argument("--md", default=None, help="write the Markdown table here")
     parser.add_argument("--json", default=None, help="write the JSON summary here")
@@ -698,7 +733,11 @@ def main():
     kept = {}
     began = time.monotonic()
     mem = int(opts.mem_gb * (1 << 30)) if opts.mem_gb > 0 else 0
-    with multiprocessing.Pool(opts.workers, worker_init, (cli, opts.timeout, mem, ers)) as pool:
+    heavy_mem = int(opts.heavy_mem_gb * (1 << 30)) if opts.heavy_mem_gb > 0 else mem
+    if mem == 0:
+        heavy_mem = 0  # an ASan build: no address-space limit at all
+    with multiprocessing.Pool(opts.workers, worker_init,
+                              (cli, opts.timeout, mem, ers, heavy_mem)) as pool:
         for n, rec in enumerate(pool.imap(run_case, jobs, chunksize=1), 1):
             done[rec["kind"]] += 1
             detail.append([rec["kind"], rec["index"], rec["mutation"], rec["rc"],
@@ -722,7 +761,7 @@ def main():
     md = "\n".join(rows) + "\n"
     summary = {
         "seed": opts.seed, "cli": cli, "cases": done, "timeout_s": opts.timeout,
-        "mem_gb": opts.mem_gb, "workers": opts.workers,
+        "mem_gb": opts.mem_gb, "heavy_mem_gb": opts.heavy_mem_gb, "workers": opts.workers,
         "elapsed_s": round(time.monotonic() - began, 1),
         "table": table, "failures": sum(sum(v.values()) for v in table.values()),
         "examples": examples,

@@ -4,6 +4,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -160,5 +161,13 @@ class DrivableDistance {
     DrivableDistanceOptions options_;
     std::unique_ptr<Cache> cache_;
 };
+
+// The rule for a start point a user gives (study --start, compare --start): it must
+// lie in a free cell of `distance`'s occupancy grid, or within reach of one as
+// locate() finds it. Throws InputError(argument, "(X, Y) is outside every free cell
+// of the occupancy grid") otherwise: a point far outside the scene is never snapped
+// to the nearest candidate without a word.
+void require_free_start(const DrivableDistance& distance, const Eigen::Vector2d& start,
+                        const std::string& argument = "--start");
 
 }  // namespace deltaseek

@@ -3,8 +3,18 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace deltaseek {
+
+// Values longer than this are cut where an error message quotes them.
+inline constexpr std::size_t kMaxQuotedValue = 200;
+
+// A value for an error message, in single quotes: 'abc'; one longer than
+// kMaxQuotedValue characters is cut, 'abcd...' (6291456 characters), so that a 6 MB
+// scalar gives a short line. Every message that echoes a value the user wrote goes
+// through this.
+std::string quote_value(std::string_view value);
 
 // Bad input (a YAML or IFC file, a robot description, a command-line value).
 // what() reads "FILE:LINE: message" (or "FILE: message" when no line is known),

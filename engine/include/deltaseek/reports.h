@@ -1,7 +1,10 @@
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "deltaseek/atomic_file.h"
@@ -28,6 +31,15 @@ inline constexpr int kJsonSchemaVersion = 1;
 std::string poses_json(const Provenance& provenance, const CandidateSet& candidates,
                        const Robot& robot, const std::vector<SensorPose>& chassis,
                        const std::vector<SensorPose>& wrist);
+
+// The document of poses_json() over every sensor pose of `candidates`, written piece
+// by piece to `write` (about 1 MB at a time) as the poses are generated a tile at a
+// time: the same bytes, in memory that does not grow with the pose count. `progress`
+// (optional) gets (poses written, poses in all).
+void write_poses_json(
+    const Provenance& provenance, const CandidateSet& candidates, const Robot& robot,
+    const std::function<void(std::string_view)>& write,
+    const std::function<void(std::int64_t, std::int64_t)>& progress = {});
 
 std::string envelope_json(const Provenance& provenance, const EnvelopeReport& report);
 

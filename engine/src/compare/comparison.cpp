@@ -197,15 +197,7 @@ ComparisonResult run_comparison(const SceneBundle& bundle, const Robot& robot,
     int start = 0;
     if (options.start) {
         const Eigen::Vector2d& p = *options.start;
-        const std::optional<GridLocation> located = drivable.locate(p);
-        const GridCell cell = drivable.grid().nearest_cell(p);
-        if (!drivable.grid().contains(cell) || !located) {
-            char text[160];
-            std::snprintf(text, sizeof text,
-                          "(%g, %g) is outside every free cell of the occupancy grid",
-                          p.x(), p.y());
-            throw InputError("--start", text);
-        }
+        require_free_start(drivable, p, "--start");
         double best = std::numeric_limits<double>::infinity();
         for (int i = 0; i < static_cast<int>(positions.size()); ++i) {
             const double d = (positions[i] - p).squaredNorm();

@@ -1,4 +1,5 @@
 #include "io/yaml_fields_yaml.h"
+#include "deltaseek/error.h"
 
 #include <cctype>
 #include <cerrno>
@@ -98,7 +99,7 @@ class StructureCheck : public YAML::EventHandler {
         const int line = line_of_mark(mark);
         if (const auto [it, inserted] = frame.key_lines.emplace(*key, line); !inserted) {
             throw InputError(path_, line,
-                             "duplicate key '" + *key + "' (first at line " +
+                             "duplicate key " + quote_value(*key) + " (first at line " +
                                  std::to_string(it->second) + ")");
         }
     }
@@ -118,7 +119,7 @@ class StructureCheck : public YAML::EventHandler {
         if (bare == ".inf" || bare == ".nan" ||
             (in_list && (bare == "inf" || bare == "infinity" || bare == "nan"))) {
             throw InputError(path_, line_of_mark(mark),
-                             what() + " must be a finite number, got '" + value + "'");
+                             what() + " must be a finite number, got " + quote_value(value));
         }
         if (value.empty() ||
             value.find_first_not_of("0123456789+-.eE") != std::string::npos)
@@ -289,12 +290,12 @@ double Fields::to_number(const YAML::Node& value, const std::string& what) const
         errno = 0;
         const double parsed = std::strtod(text.c_str(), nullptr);
         if (errno == ERANGE && std::abs(parsed) > 1.0) {
-            fail_at(value, what + " = " + text + " overflows a double");
+            fail_at(value, what + " = " + quote_value(text) + " overflows a double");
         }
-        fail_at(value, what + " must be a number, got '" + text + "'");
+        fail_at(value, what + " must be a number, got " + quote_value(text));
     }
     if (!std::isfinite(number)) {
-        fail_at(value, what + " must be a finite number, got '" + text + "'");
+        fail_at(value, what + " must be a finite number, got " + quote_value(text));
     }
     if (number == 0.0) {
         // yaml-cpp reads 1e-400 as 0 without a word.
@@ -343,7 +344,7 @@ double Fields::positive(const std::string& key) const {
     const double value = number(key);
     if (value <= 0.0) {
         fail_at(required(key),
-                "'" + key + "' must be > 0, got " + required(key).Scalar());
+                "'" + key + "' must be > 0, got " + quote_value(required(key).Scalar()));
     }
     return value;
 }
@@ -364,7 +365,7 @@ int Fields::integer(const std::string& key) const {
         fail_at(child, "'" + key + "' must be a whole number");
     if (value < std::numeric_limits<int>::min() ||
         value > std::numeric_limits<int>::max()) {
-        fail_at(child, "'" + key + "' = " + child.Scalar() + " is outside [" +
+        fail_at(child, "'" + key + "' = " + quote_value(child.Scalar()) + " is outside [" +
                            std::to_string(std::numeric_limits<int>::min()) + ", " +
                            std::to_string(std::numeric_limits<int>::max()) + "]");
     }
@@ -382,7 +383,7 @@ bool Fields::boolean_or(const std::string& key, bool fallback) const {
         return child.as<bool>();
     } catch (const YAML::Exception&) {
         fail_at(child,
-                "'" + key + "' must be true or false, got '" + child.Scalar() + "'");
+                "'" + key + "' must be true or false, got " + quote_value(child.Scalar()));
     }
 }
 

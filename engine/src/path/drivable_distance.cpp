@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <memory>
@@ -13,6 +14,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "deltaseek/error.h"
 #include "path/page_memory.h"
 
 namespace deltaseek {
@@ -617,6 +619,17 @@ void DrivableDistance::clear_cache() const {
     cache_->fields.clear();
     cache_->order.clear();
     cache_->bytes = 0;
+}
+
+void require_free_start(const DrivableDistance& distance, const Eigen::Vector2d& start,
+                        const std::string& argument) {
+    const OccupancyGrid& grid = distance.grid();
+    if (grid.contains(grid.nearest_cell(start)) && distance.locate(start)) return;
+    char text[160];
+    std::snprintf(text, sizeof text,
+                  "(%g, %g) is outside every free cell of the occupancy grid", start.x(),
+                  start.y());
+    throw InputError(argument, text);
 }
 
 }  // namespace deltaseek

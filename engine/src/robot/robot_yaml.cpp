@@ -1,4 +1,5 @@
 #include <cmath>
+#include "deltaseek/error.h"
 #include <numbers>
 #include <stdexcept>
 
@@ -137,7 +138,7 @@ Robot load_robot(const std::string& path) {
             if (!entry.second.IsMap())
                 presets->fail_at(entry.second, "preset '" + name + "' must be a map");
             robot.camera_presets[name] = parse_preset(
-                yaml::Fields(path, entry.second, "camera preset '" + name + "'"));
+                yaml::Fields(path, entry.second, "camera preset " + quote_value(name)));
         }
     }
     robot.base_from_chassis_camera =

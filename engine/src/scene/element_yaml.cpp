@@ -1,4 +1,5 @@
 #include "scene/element_yaml.h"
+#include "deltaseek/error.h"
 
 #include <filesystem>
 
@@ -50,7 +51,7 @@ Element parse_element(const yaml::Fields& fields) {
     Element element;
     element.id = fields.string("id");
     const yaml::Fields located(fields.file(), fields.node(),
-                               "element '" + element.id + "'");
+                               "element " + quote_value(element.id));
     element.line = located.line();
     element.ifc_class = located.string_or("ifc_class", "");
     element.name = located.string_or("name", "");

@@ -1,20 +1,46 @@
 #include "deltaseek/error.h"
 
 namespace deltaseek {
+
+std::string quote_value(std::string_view value) {
+    if (value.size() <= kMaxQuotedValue) return "'" + std::string(value) + "'";
+    return "'" + std::string(value.substr(0, kMaxQuotedValue)) + "...' (" +
+           std::to_string(value.size()) + " characters)";
+}
+
 namespace {
+
+// A message longer than this is cut in the middle (a last guard: the values it quotes
+// are cut by quote_value already).
+constexpr std::size_t kMaxMessage = 2000;
+
+std::string bounded(const std::string& message) {
+    if (message.size() <= kMaxMessage) return message;
+    return message.substr(0, kMaxMessage / 2) + "... (" +
+           std::to_string(message.size() - kMaxMessage) + " characters cut) ..." +
+           message.substr(message.size() - kMaxMessage / 2);
+}
 
 std::string located(const std::string& file, int line, const std::string& message) {
     std::string where;
-    where.append(file.empty() ? "<input>" : file.c_str());
+    // No path is longer than PATH_MAX: a longer "file" is a value, cut like one.
+    if (file.empty()) {
+        where = "<input>";
+    } else if (file.size() > 4096) {
+        where = file.substr(0, kMaxQuotedValue) + "... (" + std::to_string(file.size()) +
+                " characters)";
+    } else {
+        where = file;
+    }
     if (line > 0) where.append(":").append(std::to_string(line));
-    return where.append(": ").append(message);
+    return where.append(": ").append(bounded(message));
 }
 
 std::string named(const std::string& argument, std::int64_t index,
                   const std::string& message) {
-    std::string where = argument;
+    std::string where = bounded(argument);
     if (index >= 0) where.append("[").append(std::to_string(index)).append("]");
-    return where.append(": ").append(message);
+    return where.append(": ").append(bounded(message));
 }
 
 }  // namespace

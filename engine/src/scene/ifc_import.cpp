@@ -329,6 +329,25 @@ AssimpReading deserialise(const std::string& bytes) {
     return out;
 }
 
+// The line of the entity assimp's message names ("(entity #106) type error ..."), from
+// the scanner's table; 0 when it names none or one the file does not define.
+int entity_line(const std::string& error, const IfcStepInfo& info) {
+    const std::string tag = "(entity #";
+    const std::size_t at = error.find(tag);
+    if (at == std::string::npos) return 0;
+    long id = 0;
+    std::size_t i = at + tag.size();
+    int digits = 0;
+    for (; i < error.size() && std::isdigit(static_cast<unsigned char>(error[i])) &&
+           digits < 18;
+         ++i, ++digits) {
+        id = id * 10 + (error[i] - '0');
+    }
+    if (digits == 0) return 0;
+    const auto found = info.entity_lines.find(id);
+    return found == info.entity_lines.end() ? 0 : found->second;
+}
+
 // Runs in the child process: assimp reads the file, the walker turns its scene into
 // products. Throws InputError (with the product's line where known) or
 // std::bad_alloc; nothing here starts a thread.
@@ -342,7 +361,7 @@ std::string read_with_assimp(const std::string& path, const IfcStepInfo& info) {
         if (error.find("bad_alloc") != std::string::npos) throw std::bad_alloc();
         std::string line = "assimp could not read the file: " + error;
         std::replace(line.begin(), line.end(), '\n', ' ');
-        throw InputError(path, line);
+        throw InputError(path, entity_line(error, info), line);
     }
     // assimp applies an SI prefix (MILLI) itself but not a conversion-based unit
     // (FOOT): measure what it applied at the root and make up the rest.

@@ -34,6 +34,7 @@ struct IfcStepInfo {
     double metres_per_unit = 1.0;       // 0.3048 for FOOT
     bool length_unit_declared = false;  // false: no LENGTHUNIT in IFCUNITASSIGNMENT
     std::unordered_map<std::string, StepProduct> products;  // by GlobalId
+    std::unordered_map<long, int> entity_lines;  // #id -> 1-based line of the entity
     int lines = 0;
 };
 

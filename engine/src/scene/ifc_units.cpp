@@ -528,6 +528,8 @@ IfcStepInfo scan_ifc_step(const std::string& path) {
                          "END-ISO-10303-21; (" +
                              std::to_string(entities.size()) + " entities read)");
     }
+    info.entity_lines.reserve(index.size());
+    for (const auto& [id, at] : index) info.entity_lines.emplace(id, entities[at].line);
     for (const Entity& e : entities) {
         for_each_reference(path, e, [&](long id, int line) {
             if (!index.count(id)) {

@@ -228,7 +228,7 @@ TriangleMesh read_ply(const std::string& path) {
             else if (kind == "binary_big_endian")
                 format = 2;
             else
-                throw InputError(path, line_number, "unknown PLY format '" + kind + "'");
+                throw InputError(path, line_number, "unknown PLY format " + quote_value(kind));
         } else if (word == "element") {
             PlyElement e;
             words >> e.name >> e.count;
@@ -253,7 +253,7 @@ TriangleMesh read_ply(const std::string& path) {
                 words >> p.name;
                 if (!parse_type(type, p.type)) {
                     throw InputError(path, line_number,
-                                     "unknown PLY type '" + type + "'");
+                                     "unknown PLY type " + quote_value(type));
                 }
             }
             elements.back().properties.push_back(p);

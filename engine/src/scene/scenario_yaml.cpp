@@ -1,4 +1,5 @@
 #include <unordered_map>
+#include "deltaseek/error.h"
 
 #include "deltaseek/scenario.h"
 #include "io/yaml_fields_yaml.h"
@@ -22,7 +23,7 @@ ChangeType parse_type(const yaml::Fields& fields) {
 Change parse_change(const yaml::Fields& item, const Scene& nominal) {
     Change change;
     change.id = item.string("id");
-    const yaml::Fields fields(item.file(), item.node(), "change '" + change.id + "'");
+    const yaml::Fields fields(item.file(), item.node(), "change " + quote_value(change.id));
     change.line = fields.line();
     change.type = parse_type(fields);
     change.observability_class = fields.string_or("class", "");
@@ -104,7 +105,7 @@ Scenario load_scenario(const std::string& path, const Scene& nominal) {
     for (const yaml::Fields& item : root.list_of_maps("deviations")) {
         Change change = parse_change(item, nominal);
         if (!change_ids.emplace(change.id, change.line).second) {
-            item.fail("duplicate change id '" + change.id + "'");
+            item.fail("duplicate change id " + quote_value(change.id));
         }
         if (const auto [it, inserted] =
                 change_on_element.emplace(change.target, change.id);

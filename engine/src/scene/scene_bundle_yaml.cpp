@@ -83,7 +83,14 @@ SceneBundle load_scene_folder(const std::string& dir) {
     const yaml::Fields root(path, yaml::load_file(path), "");
     root.schema_version();
     const auto relative = [&](const std::string& key) {
-        return (fs::path(dir) / root.string(key)).lexically_normal().string();
+        const std::string name = root.string(key);
+        // No system opens a longer path (PATH_MAX); say so here, at its line, rather
+        // than echo it whole in "file not found".
+        if (name.size() > 4096) {
+            root.fail_at(root.required(key),
+                         "'" + key + "' is not a file name: " + quote_value(name));
+        }
+        return (fs::path(dir) / name).lexically_normal().string();
     };
     SceneBundle bundle = load_scene_files(
         relative("manifest"), root.has("scenario") ? relative("scenario") : "");

@@ -1,4 +1,5 @@
 #include "deltaseek/trajectory.h"
+#include "deltaseek/error.h"
 
 #include "io/yaml_fields_yaml.h"
 
@@ -37,7 +38,7 @@ std::vector<TrajectoryCamera> read_sensors(const yaml::Fields& viewpoint,
                               "sensor '" + name + "' must be a map with xyz and rpy");
         }
         const yaml::Fields fields(viewpoint.file(), entry.second,
-                                  context + ": sensor '" + name + "'");
+                                  context + ": sensor " + quote_value(name));
         camera.world_from_camera = isometry_from_pose(read_pose(fields));
         cameras.push_back(camera);
     }

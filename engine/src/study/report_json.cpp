@@ -338,6 +338,60 @@ std::string poses_json(const Provenance& provenance, const CandidateSet& candida
     return document(provenance, doc);
 }
 
+void write_poses_json(const Provenance& provenance, const CandidateSet& candidates,
+                      const Robot& robot,
+                      const std::function<void(std::string_view)>& write,
+                      const std::function<void(std::int64_t, std::int64_t)>& progress) {
+    const std::int64_t bases = candidates.base_pose_count();
+    const std::int64_t chassis = bases * sensor_poses_per_base(robot, Sensor::kChassis);
+    const std::int64_t wrist = bases * sensor_poses_per_base(robot, Sensor::kWrist);
+    json doc;
+    doc["positions"] = candidates.positions.size();
+    doc["base_poses"] = bases;
+    doc["sensor_poses"] = {{"chassis", chassis}, {"wrist", wrist}};
+    doc["grid_origin"] = rounded(candidates.grid_origin);
+    doc["start"] =
+        candidates.start_position < 0 ? json(nullptr) : rounded(candidates.start());
+    doc["poses"] = json::array();
+    std::string text = document(provenance, doc);
+    if (chassis + wrist == 0) {
+        write(text);
+        return;
+    }
+    // "poses" is the last field: its entries go where dump() wrote the empty list,
+    // each dumped alone and indented two levels, so the bytes are those of one dump.
+    const std::string_view empty_tail = "[]\n}\n";
+    text.resize(text.size() - empty_tail.size());
+    text += "[\n";
+    const std::int64_t total = chassis + wrist;
+    std::int64_t done = 0;
+    if (progress) progress(0, total);
+    std::vector<SensorPose> tile;
+    constexpr std::int64_t kTile = 4096;  // base poses per batch of entries
+    for (const Sensor sensor : {Sensor::kChassis, Sensor::kWrist}) {
+        for (std::int64_t first = 0; first < bases; first += kTile) {
+            sensor_poses(candidates, robot, sensor, first, std::min(bases, first + kTile),
+                         tile);
+            for (const SensorPose& p : tile) {
+                if (done > 0) text += ",\n";
+                text += "    ";
+                for (const char c : pose_entry(p, candidates, robot).dump(2)) {
+                    text += c;
+                    if (c == '\n') text += "    ";
+                }
+                ++done;
+            }
+            if (text.size() >= (std::size_t{1} << 20)) {
+                write(text);
+                text.clear();
+            }
+            if (progress) progress(done, total);
+        }
+    }
+    text += "\n  ]\n}\n";
+    write(text);
+}
+
 std::string envelope_json(const Provenance& provenance, const EnvelopeReport& report) {
     return document(provenance, envelope_entry(report));
 }
