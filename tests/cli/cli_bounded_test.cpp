@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <deltaseek/deltaseek.h>
+#include <deltaseek/reports.h>
 #include <gtest/gtest.h>
 
 #include "test_paths.h"
@@ -56,8 +58,8 @@ TEST(CliBounded, HeavyRequestsAreRefusedAtOnceWithTheEstimate) {
          "(--max-poses raises it)"},
         {"study --spacing 0.01 --quiet", "deltaseek study: 583,287 positions",
          "(--max-poses raises it)"},
-        {"study --spacing 0.1 --quiet",
-         "deltaseek study: 5,839 positions make 1.7e7 pairs", "(--max-pairs raises it)"},
+        {"study --spacing 0.07 --quiet",
+         "deltaseek study: 11,929 positions make 7.1e7 pairs", "(--max-pairs raises it)"},
         {"study --yaws 360 --spacing 0.05 --quiet", "deltaseek study: 23,338 positions",
          "(--max-poses raises it)"},
     };
@@ -134,10 +136,9 @@ TEST(CliBounded, TheLimitOptionsRaiseAndLowerTheLimits) {
     EXPECT_EQ(run_bounded("paths --max-pairs 1.77e3 --quiet").result.status, 0);
     const Timed bad = run_bounded("paths --max-pairs 0.5");
     EXPECT_EQ(bad.result.status, 2);
-    EXPECT_EQ(
-        bad.result.err,
-        "--max-pairs: must be a whole number from 1 to 2e9 (digits or as 5e7), got "
-        "'0.5'\n");
+    EXPECT_EQ(bad.result.err,
+              "--max-pairs: must be a whole number from 1 to 2e9 (digits or as 5e7), got "
+              "'0.5'\n");
 }
 
 // poses --json writes pose by pose; the bytes are those it wrote as one document.
@@ -152,6 +153,44 @@ TEST(CliBounded, PosesJsonStreamsTheSameDocument) {
     EXPECT_EQ(test::read_file(file), out.out);
     // One document: the poses list closes it.
     EXPECT_EQ(out.out.substr(out.out.size() - 8), "}\n  ]\n}\n");
+}
+
+// The streamed document is byte for byte the one poses_json() builds in memory, for
+// the default grid, a denser one and an empty one.
+TEST(CliBounded, StreamedPosesJsonIsPosesJsonByteForByte) {
+    const SceneBundle scene = load_scene_folder(test::hall_b_dir());
+    const Robot robot = load_robot(test::robot_path());
+    const Provenance source = provenance_of("poses", scene, robot);
+    for (const double spacing : {1.0, 0.5}) {
+        CandidateOptions options;
+        options.spacing = spacing;
+        options.yaws = spacing == 1.0 ? 4 : 16;
+        options.inflation = robot.circumscribed_radius;
+        options.room = scene.defaults.room;
+        const CandidateSet candidates = generate_candidates(scene.nominal, options);
+        ASSERT_FALSE(candidates.positions.empty());
+        const std::string whole =
+            poses_json(source, candidates, robot, chassis_poses(candidates, robot),
+                       wrist_poses(candidates, robot));
+        std::string streamed;
+        int pieces = 0;
+        std::int64_t last_done = -1;
+        write_poses_json(
+            source, candidates, robot,
+            [&](std::string_view piece) {
+                streamed.append(piece);
+                ++pieces;
+            },
+            [&](std::int64_t done, std::int64_t) { last_done = done; });
+        EXPECT_EQ(streamed, whole) << "spacing " << spacing;
+        EXPECT_EQ(last_done, candidates.base_pose_count() * 6);
+        if (spacing == 0.5) EXPECT_GT(pieces, 2);  // 6.5 MB: written in pieces
+    }
+    const CandidateSet none;
+    std::string streamed;
+    write_poses_json(source, none, robot,
+                     [&](std::string_view piece) { streamed.append(piece); });
+    EXPECT_EQ(streamed, poses_json(source, none, robot, {}, {}));
 }
 
 TEST(CliBounded, StudyStartOutsideTheSceneIsRefusedAsCompareDoes) {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -109,20 +110,34 @@ TEST(CliOptions, ParserErrorsAreOneLine) {
     EXPECT_EQ(missing.err, "--ifc: is required\n");
 }
 
+// Each of the three reasons a rectangle holds no candidate is named: beside the scene
+// (E10: it blamed the obstacles), between the grid points, or on obstacles only.
 TEST(CliOptions, EmptyCandidateSetIsAnInputError) {
-    const std::string why =
-        "--room: no free candidate position in the room rectangle 20 20 21 21: no point "
-        "of the 1 m grid there is 0.605662 m (the robot's radius) clear of every "
+    const std::string outside =
+        "--room: the room rectangle 20 20 21 21 lies outside the scene's extent (x 1.80 "
+        "to 10.97, y -7.32 to 7.37 m, where the candidate grid lies): no candidate "
+        "position there";
+    const std::string between =
+        "--room: the room rectangle 5 0 5.1 0.1 holds no point of the candidate grid (x "
+        "= 1.796 + k * 1 m, y = -7.319 + k * 1 m): make it larger or the --spacing finer";
+    const std::string blocked =
+        "--room: no free candidate position in the room rectangle 2.7 -0.4 2.9 0.7: no "
+        "point of the 1 m grid there is 0.605662 m (the robot's radius) clear of every "
         "obstacle";
-    expect_rejected({
-        {"poses --room 20 20 21 21", why},
-        {"sweep --room 20 20 21 21", why},
-        {"paths --room 20 20 21 21", why},
-        {"poses --json --room 20 20 21 21", why},
-    });
-    const auto study = test::run_cli("study --quiet --room 20 20 21 21");
-    EXPECT_EQ(study.status, 2);
-    EXPECT_EQ(study.err, why + "\n");
+    for (const auto& [room, why] :
+         {std::pair{std::string("20 20 21 21"), outside},
+          std::pair{std::string("5 0 5.1 0.1"), between},
+          std::pair{std::string("2.7 -0.4 2.9 0.7"), blocked}}) {
+        expect_rejected({
+            {"poses --room " + room, why},
+            {"sweep --room " + room, why},
+            {"paths --room " + room, why},
+            {"poses --json --room " + room, why},
+        });
+        const auto study = test::run_cli("study --quiet --room " + room);
+        EXPECT_EQ(study.status, 2);
+        EXPECT_EQ(study.err, why + "\n");
+    }
 }
 
 TEST(CliOptions, OutFileTakesTextOutput) {

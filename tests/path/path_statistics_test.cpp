@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 #include <random>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -231,6 +232,53 @@ TEST(PathStatistics, MatchesBruteForceAtAnyThreadCount) {
             expect_identical(path_statistics(positions, distance, {.threads = threads}),
                              stats);
         }
+    }
+}
+
+// The fields are gathered a block of sources at a time (at most 1024): with 1,500
+// positions there are two blocks, and the figures are still those of one pass over
+// every pair in i-major order, bit for bit, at any thread count.
+TEST(PathStatistics, BlockedGatherIsOnePassBitForBit) {
+    const int rows = 40;
+    const int cols = 40;
+    std::vector<std::uint8_t> cells(rows * cols, 0);
+    for (int row = 5; row < 35; ++row) cells[row * cols + 20] = 1;  // a wall
+    const DrivableDistance distance(
+        OccupancyGrid::from_cells({0.0, 0.0}, 0.1, rows, cols, cells));
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> coordinate(0.0, 3.9);
+    std::vector<Eigen::Vector2d> positions;
+    for (int k = 0; k < 1500; ++k)
+        positions.emplace_back(coordinate(rng), coordinate(rng));
+
+    std::vector<double> ratios;
+    double lo = 0.0, hi = 0.0;
+    for (std::size_t i = 0; i + 1 < positions.size(); ++i) {
+        const std::vector<std::optional<double>> d =
+            distance.distances_from(positions[i], std::span(positions).subspan(i + 1));
+        for (std::size_t k = 0; k < d.size(); ++k) {
+            const double straight = (positions[i] - positions[i + 1 + k]).norm();
+            if (straight == 0.0 || !d[k]) continue;
+            const double r = *d[k] / straight;
+            if (ratios.empty() || r < lo) lo = r;
+            if (ratios.empty() || r > hi) hi = r;
+            ratios.push_back(r);
+        }
+    }
+    double sum = 0.0;
+    for (const double r : ratios) sum += r;
+    const double mean = sum / static_cast<double>(ratios.size());
+    double squares = 0.0;
+    for (const double r : ratios) squares += (r - mean) * (r - mean);
+    const double sd = std::sqrt(squares / static_cast<double>(ratios.size()));
+    for (const int threads : {1, 2, 3}) {
+        const PathStatistics stats =
+            path_statistics(positions, distance, {.threads = threads});
+        EXPECT_EQ(stats.pairs, static_cast<int>(ratios.size()));
+        EXPECT_EQ(stats.mean_ratio, mean) << threads;
+        EXPECT_EQ(stats.sd_ratio, sd) << threads;
+        EXPECT_EQ(stats.min_ratio, lo) << threads;
+        EXPECT_EQ(stats.max_ratio, hi) << threads;
     }
 }
 

@@ -38,7 +38,7 @@ void run(const SceneOptions& options) {
             count_text(poses) + " camera poses, about " +
                 bytes_text(poses * kJsonBytesPerPose) + " of JSON, " +
                 hours_text(poses / kMeasuredJsonPosesPerSecond) + " at the measured " +
-                count_text(kMeasuredJsonPosesPerSecond) + " poses/s");
+                rate_text(kMeasuredJsonPosesPerSecond) + " poses/s");
         const Provenance source = provenance("poses", options, inputs, &candidate);
         std::optional<AtomicFileWriter> file;
         if (!options.out.empty()) file.emplace(options.out);

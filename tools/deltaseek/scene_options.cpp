@@ -1,6 +1,7 @@
 #include "scene_options.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -167,6 +168,26 @@ void require_candidates(const CandidateSet& candidates, const CandidateOptions& 
             throw InputError(where, area + " lies outside the scene's extent (" + extent +
                                         ", where the candidate grid lies): no candidate "
                                         "position there");
+        }
+    }
+    if (options.room) {
+        // Grid points x = x0 + i * spacing, y = y0 + j * spacing: none may fall inside a
+        // rectangle narrower than the spacing.
+        const std::array<double, 4>& r = *options.room;
+        const Eigen::Vector2d& o = candidates.grid_origin;
+        const double s = options.spacing;
+        const bool none_in_x =
+            std::ceil((r[0] - o.x()) / s - 1e-9) > std::floor((r[2] - o.x()) / s + 1e-9);
+        const bool none_in_y =
+            std::ceil((r[1] - o.y()) / s - 1e-9) > std::floor((r[3] - o.y()) / s + 1e-9);
+        if (none_in_x || none_in_y) {
+            char grid[160];
+            std::snprintf(grid, sizeof grid, "x = %.3f + k * %s m, y = %.3f + k * %s m",
+                          o.x(), readable_number(s).c_str(), o.y(),
+                          readable_number(s).c_str());
+            throw InputError(where, area + " holds no point of the candidate grid (" +
+                                        grid +
+                                        "): make it larger or the --spacing finer");
         }
     }
     throw InputError(where, "no free candidate position in " + area +

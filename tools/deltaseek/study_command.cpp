@@ -60,7 +60,7 @@ void run(const StudyCommandOptions& options) {
             "study", positions, bases, options.scene.max_poses,
             "about " + bytes_text(poses * kStudyBytesPerBasePose) + " held, " +
                 hours_text(poses / kMeasuredStudyBasePosesPerSecond) +
-                " at the measured " + count_text(kMeasuredStudyBasePosesPerSecond) +
+                " at the measured " + rate_text(kMeasuredStudyBasePosesPerSecond) +
                 " base poses/s");
         OccupancyGridOptions grid_options;
         grid_options.inflation = study_options.candidates.inflation;

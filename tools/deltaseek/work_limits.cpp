@@ -56,14 +56,18 @@ void add_max_poses_option(CLI::App& command, std::int64_t& max_poses,
 }
 
 std::string count_text(double count) {
-    char text[48];
     if (count < 1e7 && count == std::floor(count)) {
         std::string digits = std::to_string(static_cast<long long>(count));
         for (int at = static_cast<int>(digits.size()) - 3; at > 0; at -= 3)
             digits.insert(static_cast<std::size_t>(at), ",");
         return digits;
     }
-    std::snprintf(text, sizeof text, "%.2g", count);
+    return rate_text(count);
+}
+
+std::string rate_text(double value) {
+    char text[48];
+    std::snprintf(text, sizeof text, "%.2g", value);
     std::string s = text;
     if (const auto plus = s.find("e+"); plus != std::string::npos) {
         s.erase(plus + 1, 1);
@@ -108,8 +112,8 @@ void require_pairs_within(const std::string& command, std::int64_t positions,
                          " of ratios and " + count_text(n - 1.0) +
                          " distance fields of " + count_text(grid_cells) + " cells, " +
                          hours_text(seconds) + " at the measured " +
-                         count_text(kMeasuredPairsPerSecond) + " pairs/s and " +
-                         count_text(kMeasuredFieldCellsPerSecond) +
+                         rate_text(kMeasuredPairsPerSecond) + " pairs/s and " +
+                         rate_text(kMeasuredFieldCellsPerSecond) +
                          " field cells/s); over the limit of " +
                          count_text(static_cast<double>(max_pairs)) +
                          " pairs (--max-pairs raises it)");

@@ -15,7 +15,7 @@ namespace deltaseek::cli {
 // --max-pairs: pairs of candidate positions (paths, study: one drivable/straight-line
 // ratio of 8 bytes each is kept until the SD is taken).
 inline constexpr std::int64_t kDefaultMaxPairs = 50'000'000;       // paths
-inline constexpr std::int64_t kDefaultStudyMaxPairs = 10'000'000;  // study
+inline constexpr std::int64_t kDefaultStudyMaxPairs = 20'000'000;  // study
 // --max-poses: base poses (positions x yaws).
 inline constexpr std::int64_t kDefaultPosesMaxPoses = 1'000'000;  // poses --json
 inline constexpr std::int64_t kDefaultStudyMaxPoses = 100'000;    // study (holds them)
@@ -44,6 +44,8 @@ void add_max_poses_option(CLI::App& command, std::int64_t& max_poses,
 
 // "3.8e11", "1,770": counts for a person (grouped digits up to 1e7).
 std::string count_text(double count);
+// "9.6e6", "1.5e4", "7": a measured rate, two significant digits.
+std::string rate_text(double value);
 // "2.9 TB", "410 MB".
 std::string bytes_text(double bytes);
 // "~41 h", "~3 min", "~12 s", "<1 s".
