@@ -258,6 +258,16 @@ TEST(CliBounded, ErrorsEchoAtMostAFewHundredCharactersOfAValue) {
     EXPECT_EQ(option.status, 2);
     EXPECT_LT(option.err.size(), 600u) << option.err.substr(0, 600);
     EXPECT_NE(option.err.find("(5001 characters)"), std::string::npos) << option.err;
+    // CLI11's own messages echo the value too: cut the same way.
+    for (const char* name :
+         {"study --config ", "poses --manifest ", "study --planner "}) {
+        const auto member = test::run_cli(name + std::string(10000, 'a'));
+        EXPECT_EQ(member.status, 2) << name;
+        EXPECT_TRUE(one_line(member.err)) << name;
+        EXPECT_LT(member.err.size(), 600u) << member.err.substr(0, 600);
+        EXPECT_NE(member.err.find("... (10000 characters)"), std::string::npos)
+            << member.err.substr(0, 600);
+    }
 }
 
 TEST(CliBounded, AssimpEntityErrorsNameTheirLine) {

@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 #include <sstream>
+#include <string_view>
 
 #include <deltaseek/deltaseek.h>
 
@@ -44,7 +45,9 @@ const char* const kDescription =
 
 }  // namespace
 
-// Every message the user sees is one line: line breaks inside become "; ".
+// Every message the user sees is one line: line breaks inside become "; ". A word
+// longer than twice kMaxQuotedValue is a value echoed whole (CLI11's own messages:
+// "--config: aaaa... not in {...}"): it is cut as quote_value() cuts values.
 std::string one_line(const std::string& message) {
     std::string line;
     bool gap = false;
@@ -57,7 +60,16 @@ std::string one_line(const std::string& message) {
         gap = false;
         line += c;
     }
-    return line;
+    std::string cut;
+    std::size_t word = 0;
+    for (std::size_t i = 0; i <= line.size(); ++i) {
+        if (i < line.size() && line[i] != ' ') continue;
+        const std::string_view piece(line.data() + word, i - word);
+        cut += piece.size() > 2 * kMaxQuotedValue ? cut_value(piece) : std::string(piece);
+        if (i < line.size()) cut += ' ';
+        word = i + 1;
+    }
+    return cut;
 }
 
 CliResult run_commands(int argc, char** argv, const CliProgram& program) {

@@ -15,6 +15,9 @@ inline constexpr std::size_t kMaxQuotedValue = 200;
 // scalar gives a short line. Every message that echoes a value the user wrote goes
 // through this.
 std::string quote_value(std::string_view value);
+// The same cut without the quotes, for a message that prints a number as written:
+// "'seed' = 1e30 is outside ...".
+std::string cut_value(std::string_view value);
 
 // Bad input (a YAML or IFC file, a robot description, a command-line value).
 // what() reads "FILE:LINE: message" (or "FILE: message" when no line is known),

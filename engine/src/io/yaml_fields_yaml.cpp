@@ -118,8 +118,9 @@ class StructureCheck : public YAML::EventHandler {
         const bool in_list = !frames_.empty() && !frames_.back().is_map;
         if (bare == ".inf" || bare == ".nan" ||
             (in_list && (bare == "inf" || bare == "infinity" || bare == "nan"))) {
-            throw InputError(path_, line_of_mark(mark),
-                             what() + " must be a finite number, got " + quote_value(value));
+            throw InputError(
+                path_, line_of_mark(mark),
+                what() + " must be a finite number, got " + quote_value(value));
         }
         if (value.empty() ||
             value.find_first_not_of("0123456789+-.eE") != std::string::npos)
@@ -290,7 +291,7 @@ double Fields::to_number(const YAML::Node& value, const std::string& what) const
         errno = 0;
         const double parsed = std::strtod(text.c_str(), nullptr);
         if (errno == ERANGE && std::abs(parsed) > 1.0) {
-            fail_at(value, what + " = " + quote_value(text) + " overflows a double");
+            fail_at(value, what + " = " + cut_value(text) + " overflows a double");
         }
         fail_at(value, what + " must be a number, got " + quote_value(text));
     }
@@ -344,7 +345,7 @@ double Fields::positive(const std::string& key) const {
     const double value = number(key);
     if (value <= 0.0) {
         fail_at(required(key),
-                "'" + key + "' must be > 0, got " + quote_value(required(key).Scalar()));
+                "'" + key + "' must be > 0, got " + cut_value(required(key).Scalar()));
     }
     return value;
 }
@@ -365,7 +366,7 @@ int Fields::integer(const std::string& key) const {
         fail_at(child, "'" + key + "' must be a whole number");
     if (value < std::numeric_limits<int>::min() ||
         value > std::numeric_limits<int>::max()) {
-        fail_at(child, "'" + key + "' = " + quote_value(child.Scalar()) + " is outside [" +
+        fail_at(child, "'" + key + "' = " + cut_value(child.Scalar()) + " is outside [" +
                            std::to_string(std::numeric_limits<int>::min()) + ", " +
                            std::to_string(std::numeric_limits<int>::max()) + "]");
     }
@@ -382,8 +383,8 @@ bool Fields::boolean_or(const std::string& key, bool fallback) const {
     try {
         return child.as<bool>();
     } catch (const YAML::Exception&) {
-        fail_at(child,
-                "'" + key + "' must be true or false, got " + quote_value(child.Scalar()));
+        fail_at(child, "'" + key + "' must be true or false, got " +
+                           quote_value(child.Scalar()));
     }
 }
 

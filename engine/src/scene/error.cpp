@@ -2,6 +2,12 @@
 
 namespace deltaseek {
 
+std::string cut_value(std::string_view value) {
+    if (value.size() <= kMaxQuotedValue) return std::string(value);
+    return std::string(value.substr(0, kMaxQuotedValue)) + "... (" +
+           std::to_string(value.size()) + " characters)";
+}
+
 std::string quote_value(std::string_view value) {
     if (value.size() <= kMaxQuotedValue) return "'" + std::string(value) + "'";
     return "'" + std::string(value.substr(0, kMaxQuotedValue)) + "...' (" +
