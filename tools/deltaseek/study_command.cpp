@@ -74,6 +74,8 @@ void run(const StudyCommandOptions& options) {
                                study_options.candidates.start_hint, "--start");
         }
     }
+    // The limits above are the study's (--max-poses raises them), not the library's.
+    study_options.candidates.max_base_poses = std::numeric_limits<std::int64_t>::max();
     study_options.route.budget =
         options.budget > 0.0 ? options.budget : inputs.scene.defaults.budget;
     if (options.config != "all") {
