@@ -83,7 +83,7 @@ TEST(CliBounded, PathsRefusalGivesPairsBytesAndHours) {
     EXPECT_NE(t.result.err.find("positions make 1.7e11 pairs (about 1.4 TB of ratios"),
               std::string::npos)
         << t.result.err;
-    EXPECT_NE(t.result.err.find(" h at the measured "), std::string::npos)
+    EXPECT_NE(t.result.err.find(", ~31 min at the measured "), std::string::npos)
         << t.result.err;
     EXPECT_NE(t.result.err.find("over the limit of 5e7 pairs (--max-pairs raises it)"),
               std::string::npos)
@@ -114,8 +114,8 @@ TEST(CliBounded, TheLimitOptionsRaiseAndLowerTheLimits) {
     EXPECT_EQ(
         over.result.err,
         "deltaseek paths: 60 positions make 1,770 pairs (about 14 kB of ratios and "
-        "59 distance fields of 48,689 cells, <1 s at the measured 9.6e6 pairs/s and "
-        "9.6e7 field cells/s); "
+        "59 distance fields of 48,689 cells, <1 s at the measured 9.4e7 pairs/s and "
+        "3.6e8 field cells/s); "
         "over the limit of 1,769 pairs (--max-pairs raises it)\n");
     const Timed poses = run_bounded("poses --json --max-poses 239 --quiet");
     EXPECT_EQ(poses.result.status, 2);

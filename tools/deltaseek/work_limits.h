@@ -20,20 +20,20 @@ inline constexpr std::int64_t kDefaultStudyMaxPairs = 20'000'000;  // study
 inline constexpr std::int64_t kDefaultPosesMaxPoses = 1'000'000;  // poses --json
 inline constexpr std::int64_t kDefaultStudyMaxPoses = 100'000;    // study (holds them)
 
-// Measured (docs/limits.md, Release, 2 threads): `paths` costs a distance field per
-// source position over the whole occupancy grid, and then a lookup and a ratio per
-// pair; its time is fields x cells / kMeasuredFieldCellsPerSecond + pairs /
+// Measured (docs/limits.md, Release, 2 threads, the 2-core machine idle): `paths` costs a
+// distance field per source position over the whole occupancy grid, and then a lookup and
+// a ratio per pair; its time is fields x cells / kMeasuredFieldCellsPerSecond + pairs /
 // kMeasuredPairsPerSecond.
-inline constexpr double kMeasuredFieldCellsPerSecond = 9.6e7;
-inline constexpr double kMeasuredPairsPerSecond = 9.6e6;
+inline constexpr double kMeasuredFieldCellsPerSecond = 3.6e8;
+inline constexpr double kMeasuredPairsPerSecond = 9.4e7;
 // Bytes per pair held by the path statistics (the ratios, until the SD is taken).
 inline constexpr double kBytesPerPair = 8.0;
 // `poses --json`: camera poses written per second, and bytes of JSON per pose.
-inline constexpr double kMeasuredJsonPosesPerSecond = 2.1e5;
+inline constexpr double kMeasuredJsonPosesPerSecond = 5.6e5;
 inline constexpr double kJsonBytesPerPose = 325.0;
 // `study`: base poses per second (capability sweeps, planner visibility) and bytes
 // held per base pose (every camera pose, its counts and visibility columns).
-inline constexpr double kMeasuredStudyBasePosesPerSecond = 1.5e4;
+inline constexpr double kMeasuredStudyBasePosesPerSecond = 4.4e4;
 inline constexpr double kStudyBytesPerBasePose = 5'100.0;
 
 // --max-pairs N and --max-poses N, default the value `max_*` holds. `when` starts
@@ -44,7 +44,7 @@ void add_max_poses_option(CLI::App& command, std::int64_t& max_poses,
 
 // "3.8e11", "1,770": counts for a person (grouped digits up to 1e7).
 std::string count_text(double count);
-// "9.6e6", "1.5e4", "7": a measured rate, two significant digits.
+// "9.4e7", "4.4e4", "7": a measured rate, two significant digits.
 std::string rate_text(double value);
 // "2.9 TB", "410 MB".
 std::string bytes_text(double bytes);
