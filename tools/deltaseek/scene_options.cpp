@@ -1,7 +1,10 @@
 #include "scene_options.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <limits>
 #include <thread>
 
 #include "option_checks.h"
@@ -168,6 +171,48 @@ void require_candidates(const CandidateSet& candidates, const CandidateOptions& 
         } else if (scene.manifest.empty()) {
             where = (scene.scene_dir.empty() ? default_scene_dir() : scene.scene_dir) +
                     "/scene.yaml";
+        }
+    }
+    if (options.room && !inputs.scene.nominal.elements.empty()) {
+        // The candidate grid spans the element centres +- grid_margin: a rectangle
+        // beside it holds no grid point at all, obstacles or not.
+        Eigen::Vector2d lo =
+            Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
+        Eigen::Vector2d hi = -lo;
+        for (const Element& e : inputs.scene.nominal.elements) {
+            lo = lo.cwiseMin(e.pose.xyz.head<2>());
+            hi = hi.cwiseMax(e.pose.xyz.head<2>());
+        }
+        lo.array() -= options.grid_margin;
+        hi.array() += options.grid_margin;
+        const std::array<double, 4>& r = *options.room;
+        if (r[2] < lo.x() || r[0] > hi.x() || r[3] < lo.y() || r[1] > hi.y()) {
+            char extent[160];
+            std::snprintf(extent, sizeof extent, "x %.2f to %.2f, y %.2f to %.2f m",
+                          lo.x(), hi.x(), lo.y(), hi.y());
+            throw InputError(where, area + " lies outside the scene's extent (" + extent +
+                                        ", where the candidate grid lies): no candidate "
+                                        "position there");
+        }
+    }
+    if (options.room) {
+        // Grid points x = x0 + i * spacing, y = y0 + j * spacing: none may fall inside a
+        // rectangle narrower than the spacing.
+        const std::array<double, 4>& r = *options.room;
+        const Eigen::Vector2d& o = candidates.grid_origin;
+        const double s = options.spacing;
+        const bool none_in_x =
+            std::ceil((r[0] - o.x()) / s - 1e-9) > std::floor((r[2] - o.x()) / s + 1e-9);
+        const bool none_in_y =
+            std::ceil((r[1] - o.y()) / s - 1e-9) > std::floor((r[3] - o.y()) / s + 1e-9);
+        if (none_in_x || none_in_y) {
+            char grid[160];
+            std::snprintf(grid, sizeof grid, "x = %.3f + k * %s m, y = %.3f + k * %s m",
+                          o.x(), readable_number(s).c_str(), o.y(),
+                          readable_number(s).c_str());
+            throw InputError(where, area + " holds no point of the candidate grid (" +
+                                        grid +
+                                        "): make it larger or the --spacing finer");
         }
     }
     throw InputError(where, "no free candidate position in " + area +
