@@ -184,7 +184,9 @@ TEST(CliBounded, StreamedPosesJsonIsPosesJsonByteForByte) {
             [&](std::int64_t done, std::int64_t) { last_done = done; });
         EXPECT_EQ(streamed, whole) << "spacing " << spacing;
         EXPECT_EQ(last_done, candidates.base_pose_count() * 6);
-        if (spacing == 0.5) EXPECT_GT(pieces, 2);  // 6.5 MB: written in pieces
+        if (spacing == 0.5) {
+            EXPECT_GT(pieces, 2);  // 6.5 MB: written in pieces
+        }
     }
     const CandidateSet none;
     std::string streamed;
