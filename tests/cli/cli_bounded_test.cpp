@@ -12,6 +12,7 @@
 #include <deltaseek/reports.h>
 #include <gtest/gtest.h>
 
+#include "sanitizers.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -25,12 +26,16 @@ struct Timed {
 };
 
 // The command under a 1 GB address-space limit (the bound every command keeps) and a
-// 60 s timeout.
+// 60 s timeout. Under AddressSanitizer no address-space limit can be set (its shadow
+// memory reserves terabytes), so there the timeout alone guards the run: a refusal
+// that came after the work would still take far longer than the 10 s allowed below.
 Timed run_bounded(const std::string& args) {
     const auto begin = std::chrono::steady_clock::now();
     Timed timed;
-    timed.result = test::run_command(std::string("prlimit --as=") + kOneGigabyte +
-                                     " timeout 60 " + test::cli_path() + " " + args);
+    const std::string limit =
+        test::kAsan ? std::string() : std::string("prlimit --as=") + kOneGigabyte + " ";
+    timed.result =
+        test::run_command(limit + "timeout 60 " + test::cli_path() + " " + args);
     timed.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
     return timed;
