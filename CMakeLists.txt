@@ -141,7 +141,10 @@ target_link_libraries(deltaseek_engine PRIVATE ${CMAKE_DL_LIBS})
 file(GLOB deltaseek_cli_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tools/deltaseek/*.cpp)
 list(REMOVE_ITEM deltaseek_cli_sources ${PROJECT_SOURCE_DIR}/tools/deltaseek/main.cpp)
 add_library(deltaseek_cli_commands OBJECT ${deltaseek_cli_sources})
-target_include_directories(deltaseek_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/tools/deltaseek)
+target_include_directories(deltaseek_cli_commands PUBLIC ${PROJECT_SOURCE_DIR}/tools/deltaseek
+  # The CLI's plumbing headers (io/atomic_file.h, io/build_info.h, study/*_part*.h):
+  # engine/src, never installed.
+  PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 target_link_libraries(deltaseek_cli_commands
   PUBLIC deltaseek CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 add_executable(deltaseek_cli ${PROJECT_SOURCE_DIR}/tools/deltaseek/main.cpp)
@@ -177,6 +180,7 @@ else()
     set_target_properties(deltaseek_mpi PROPERTIES OUTPUT_NAME deltaseek-mpi
       INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
     target_link_libraries(deltaseek_mpi PRIVATE deltaseek_cli_commands MPI::MPI_CXX)
+    target_include_directories(deltaseek_mpi PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
     install(TARGETS deltaseek_mpi RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   else()
     set(deltaseek_mpi_off "no MPI found; apt-get install libopenmpi-dev openmpi-bin")

@@ -1,4 +1,5 @@
-# The consumer test (ctest Consumer.*): installs the build to a temporary prefix, builds
+# The consumer test (ctest Consumer.*): installs the build to a temporary prefix, checks
+# that no CLI plumbing header is installed, builds
 # tests/consumer against it twice (the default flags and -march=native) and once with
 # a plain compiler line from pkg-config (deltaseek.pc), runs it with
 # and without DELTASEEK_DATA_DIR and checks the Hall B chassis counts and where the
@@ -34,6 +35,27 @@ foreach(file lib/cmake/deltaseek/deltaseekConfig.cmake
              lib/pkgconfig/deltaseek.pc)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "not installed: ${file}")
+  endif()
+endforeach()
+# The CLI's plumbing is not API: atomic file writing, build information and the part-file
+# codecs live in engine/src (io/, study/) and are never installed, nor included by a
+# header that is (docs/library.md, "Installing").
+file(GLOB_RECURSE installed_headers RELATIVE ${prefix}/include ${prefix}/include/*.h)
+list(LENGTH installed_headers installed_header_count)
+list(FIND installed_headers deltaseek/core.h core_index)
+if(installed_header_count LESS 20 OR core_index EQUAL -1)
+  message(FATAL_ERROR "only ${installed_header_count} headers in ${prefix}/include")
+endif()
+foreach(name atomic_file.h part_file.h sweep_parts.h comparison_part.h build_info.h)
+  if(EXISTS ${prefix}/include/deltaseek/${name})
+    message(FATAL_ERROR "installed, but CLI plumbing: include/deltaseek/${name}")
+  endif()
+endforeach()
+foreach(header IN LISTS installed_headers)
+  file(STRINGS ${prefix}/include/${header} private_includes
+       REGEX "^#include [\"<](io|study|scene|core|compare|replay|generate|path|route|robot|visibility)/")
+  if(private_includes)
+    message(FATAL_ERROR "include/${header} includes a header that is not installed: ${private_includes}")
   endif()
 endforeach()
 # The JSON schemas, every one of docs/schemas.

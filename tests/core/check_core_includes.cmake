@@ -10,11 +10,15 @@ execute_process(COMMAND ${CXX} ${flags} ${HEADER} -o /dev/null
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "core.h does not compile alone:\n${headers}")
 endif()
+# By file name, wherever it lives: the CLI plumbing (atomic_file.h, build_info.h, the part
+# files) is in engine/src, not installed, and must not come back through core.h either.
 set(forbidden study.h study_report.h reports.h replay_report.h manifest_writer.h
-  scenario_writer.h sdf_world.h ground_truth.h atomic_file.h provenance.h)
+  scenario_writer.h sdf_world.h ground_truth.h file_set.h atomic_file.h build_info.h
+  part_file.h sweep_parts.h comparison_part.h provenance.h)
 foreach(name ${forbidden})
-  if(headers MATCHES "deltaseek/${name}")
-    message(FATAL_ERROR "core.h includes deltaseek/${name}")
+  string(REPLACE "." "\\." pattern "/${name}")
+  if(headers MATCHES "${pattern}")
+    message(FATAL_ERROR "core.h includes ${name}")
   endif()
 endforeach()
 if(NOT headers MATCHES "deltaseek/change_scoring.h")

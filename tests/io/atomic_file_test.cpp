@@ -1,4 +1,4 @@
-#include "deltaseek/atomic_file.h"
+#include "io/atomic_file.h"
 
 #include <filesystem>
 #include <fstream>

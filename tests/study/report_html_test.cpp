@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "deltaseek/build_info.h"
 #include "deltaseek/reports.h"
+#include "io/build_info.h"
 #include "study/report_test_data.h"
 
 namespace deltaseek {

@@ -15,6 +15,7 @@
 
 #include <deltaseek/deltaseek.h>
 
+#include "io/atomic_file.h"
 #include "test_paths.h"
 
 namespace deltaseek {

@@ -9,8 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include <deltaseek/atomic_file.h>
 #include <deltaseek/deltaseek.h>
+
+#include "io/atomic_file.h"
 
 namespace deltaseek::cli {
 

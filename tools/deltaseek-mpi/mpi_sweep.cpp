@@ -11,8 +11,9 @@
 #include <string>
 #include <vector>
 
-#include <deltaseek/atomic_file.h>
 #include <deltaseek/deltaseek.h>
+
+#include "io/atomic_file.h"
 
 #include "cli_main.h"
 #include "gather_to_root.h"

@@ -10,6 +10,8 @@
 
 #include <deltaseek/deltaseek.h>
 
+#include "io/build_info.h"
+
 #include "command_registry.h"
 #include "progress.h"
 

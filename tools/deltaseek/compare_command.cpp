@@ -5,10 +5,12 @@
 #include <string>
 #include <vector>
 
-#include <deltaseek/atomic_file.h>
 #include <deltaseek/comparison.h>
-#include <deltaseek/comparison_part.h>
 #include <deltaseek/deltaseek.h>
+
+#include "io/atomic_file.h"
+#include "io/build_info.h"
+#include "study/comparison_part.h"
 
 #include "command_registry.h"
 #include "compare_run.h"

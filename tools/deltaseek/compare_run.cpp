@@ -3,8 +3,9 @@
 #include <cstdlib>
 #include <iostream>
 
-#include <deltaseek/atomic_file.h>
 #include <deltaseek/comparison_report.h>
+
+#include "io/atomic_file.h"
 
 #include "option_checks.h"
 #include "scene_options.h"

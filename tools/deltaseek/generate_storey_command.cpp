@@ -9,9 +9,10 @@
 #include <memory>
 #include <string>
 
-#include <deltaseek/atomic_file.h>
 #include <deltaseek/manifest_writer.h>
 #include <deltaseek/synthetic_storey.h>
+
+#include "io/atomic_file.h"
 
 #include "generate_command.h"
 #include "option_checks.h"

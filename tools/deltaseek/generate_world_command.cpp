@@ -9,6 +9,8 @@
 #include <deltaseek/ground_truth.h>
 #include <deltaseek/sdf_world.h>
 
+#include "io/atomic_file.h"
+
 #include "generate_command.h"
 
 namespace deltaseek::cli {

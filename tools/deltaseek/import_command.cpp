@@ -10,6 +10,8 @@
 #include <deltaseek/manifest_writer.h>
 #include <deltaseek/mesh_io.h>
 
+#include "io/atomic_file.h"
+
 #include "command_registry.h"
 #include "option_checks.h"
 

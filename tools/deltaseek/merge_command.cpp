@@ -6,8 +6,10 @@
 #include <string>
 #include <vector>
 
-#include <deltaseek/comparison_part.h>
 #include <deltaseek/comparison_report.h>
+
+#include "study/comparison_part.h"
+#include "study/sweep_parts.h"
 
 #include "command_registry.h"
 #include "compare_run.h"

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "io/atomic_file.h"
+
 #include "command_registry.h"
 #include "progress.h"
 #include "scene_options.h"

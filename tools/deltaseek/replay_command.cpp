@@ -7,6 +7,8 @@
 
 #include <deltaseek/replay_report.h>
 
+#include "io/atomic_file.h"
+
 #include "command_registry.h"
 #include "option_checks.h"
 #include "scene_options.h"

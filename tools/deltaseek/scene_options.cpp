@@ -7,6 +7,8 @@
 #include <limits>
 #include <thread>
 
+#include "io/atomic_file.h"
+
 #include "option_checks.h"
 #include "progress.h"
 

@@ -10,6 +10,8 @@
 #include <numbers>
 #include <string>
 
+#include "io/atomic_file.h"
+
 #include "command_registry.h"
 #include "deltaseek/planner.h"
 #include "option_checks.h"

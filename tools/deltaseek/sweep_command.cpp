@@ -2,6 +2,9 @@
 // With --shard K/N, the exact part of share K of N, for `deltaseek merge`.
 #include <memory>
 
+#include "io/build_info.h"
+#include "study/sweep_parts.h"
+
 #include "command_registry.h"
 #include "option_checks.h"
 #include "sweep_run.h"

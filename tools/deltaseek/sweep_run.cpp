@@ -8,6 +8,8 @@
 #include <span>
 #include <string>
 
+#include "io/atomic_file.h"
+
 #include "progress.h"
 #include "text_output.h"
 

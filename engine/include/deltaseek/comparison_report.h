@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include "deltaseek/atomic_file.h"
 #include "deltaseek/comparison.h"
+#include "deltaseek/file_set.h"
 #include "deltaseek/provenance.h"
 #include "deltaseek/report_page.h"
 

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "deltaseek/atomic_file.h"
+#include "deltaseek/file_set.h"
 #include "deltaseek/provenance.h"
 #include "deltaseek/replay.h"
 

@@ -7,15 +7,15 @@
 #include <string_view>
 #include <vector>
 
-#include "deltaseek/atomic_file.h"
 #include "deltaseek/candidate_poses.h"
 #include "deltaseek/capability.h"
 #include "deltaseek/envelope.h"
+#include "deltaseek/file_set.h"
 #include "deltaseek/provenance.h"
 #include "deltaseek/robot.h"
+#include "deltaseek/scenario.h"
 #include "deltaseek/sensor_poses.h"
 #include "deltaseek/study.h"
-#include "deltaseek/sweep_parts.h"
 #include "deltaseek/tiled_sweep.h"
 
 namespace deltaseek {
@@ -42,6 +42,18 @@ void write_poses_json(
     const std::function<void(std::int64_t, std::int64_t)>& progress = {});
 
 std::string envelope_json(const Provenance& provenance, const EnvelopeReport& report);
+
+// What the sweep's table and JSON say of one change, so that they can be printed
+// without loading the scenario (`deltaseek merge` prints them from part files).
+struct ChangeLabel {
+    std::string id;
+    std::string observability_class;  // "" when the scenario gives none
+    std::string type;                 // to_string(ChangeType)
+    bool operator==(const ChangeLabel&) const = default;
+};
+
+// The labels of the scenario's changes, in scenario order.
+std::vector<ChangeLabel> change_labels(const Scenario& scenario);
 
 // The capability sweep of one or both embodiments. With two, "sensor" is "both",
 // counts add up over the distinct poses of each and "per_sensor" holds each one.

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "deltaseek/atomic_file.h"
+#include "deltaseek/file_set.h"
 #include "deltaseek/scene.h"
 
 namespace deltaseek {
@@ -21,7 +21,7 @@ struct SdfOptions {
 struct SdfWorld {
     std::string sdf;  // the world file
     // Transformed meshes the world names, as (path relative to out_dir, PLY bytes);
-    // write them beside the world (write_folder_atomically).
+    // write them beside the world (the CLI writes them atomically with the world).
     FileSet meshes;
 };
 

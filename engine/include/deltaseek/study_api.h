@@ -4,10 +4,9 @@
 // benchmark generators, and the report, figure and file writers. Scoring, distances and
 // routes alone need only deltaseek/core.h.
 
-#include "deltaseek/atomic_file.h"
-#include "deltaseek/build_info.h"
 #include "deltaseek/capability.h"
 #include "deltaseek/change_sampler.h"
+#include "deltaseek/file_set.h"
 #include "deltaseek/ground_truth.h"
 #include "deltaseek/ifc_import.h"
 #include "deltaseek/kinematics.h"

@@ -1,4 +1,4 @@
-#include "deltaseek/atomic_file.h"
+#include "io/atomic_file.h"
 
 #include <unistd.h>
 #include <cerrno>

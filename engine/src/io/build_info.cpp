@@ -1,4 +1,4 @@
-#include "deltaseek/build_info.h"
+#include "io/build_info.h"
 
 #include <Eigen/Core>
 

@@ -2,7 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "deltaseek/atomic_file.h"
+#include "io/atomic_file.h"
 #include "scene/scene_emit_yaml.h"
 
 namespace deltaseek {

@@ -9,8 +9,8 @@
 
 #include <Eigen/Geometry>
 
-#include "deltaseek/atomic_file.h"
 #include "deltaseek/error.h"
+#include "io/atomic_file.h"
 
 namespace deltaseek {
 namespace {

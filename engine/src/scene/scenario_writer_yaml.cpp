@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "deltaseek/atomic_file.h"
+#include "io/atomic_file.h"
 #include "io/pyyaml_scalar.h"
 
 namespace deltaseek {

@@ -2,8 +2,8 @@
 #include <limits>
 #include <stdexcept>
 
-#include "deltaseek/comparison_part.h"
 #include "deltaseek/error.h"
+#include "study/comparison_part.h"
 #include "study/part_json.h"
 
 namespace deltaseek {

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <variant>
 
-#include "deltaseek/build_info.h"
 #include "deltaseek/error.h"
+#include "io/build_info.h"
 
 namespace deltaseek::part_json {
 namespace {

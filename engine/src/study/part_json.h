@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "deltaseek/part_file.h"
 #include "deltaseek/provenance.h"
+#include "study/part_file.h"
 
 namespace deltaseek::part_json {
 

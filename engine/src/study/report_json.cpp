@@ -5,10 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "deltaseek/build_info.h"
 #include "deltaseek/comparison_report.h"
 #include "deltaseek/pose.h"
 #include "deltaseek/replay_report.h"
+#include "io/build_info.h"
 #include "study/json_numbers.h"
 #include "study/part_json.h"
 #include "study/sensing_comparison.h"

@@ -2,8 +2,8 @@
 #include <string>
 #include <variant>
 
-#include "deltaseek/build_info.h"
 #include "deltaseek/report_page.h"
+#include "io/build_info.h"
 #include "study/text_cells.h"
 
 namespace deltaseek {

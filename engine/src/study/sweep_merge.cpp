@@ -3,8 +3,8 @@
 #include <stdexcept>
 
 #include "deltaseek/error.h"
-#include "deltaseek/sweep_parts.h"
 #include "study/part_json.h"
+#include "study/sweep_parts.h"
 
 namespace deltaseek {
 std::vector<ChangeLabel> change_labels(const Scenario& scenario) {

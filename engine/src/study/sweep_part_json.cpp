@@ -2,8 +2,8 @@
 #include <limits>
 
 #include "deltaseek/error.h"
-#include "deltaseek/sweep_parts.h"
 #include "study/part_json.h"
+#include "study/sweep_parts.h"
 
 namespace deltaseek {
 

@@ -3,12 +3,12 @@
 // Shards of a planner comparison (`deltaseek compare --shard K/N`: share K of the
 // seeds) and their merge (`deltaseek merge`): the part file holds every run of its
 // seeds exactly, and the merge summarises the runs of all seeds as the unsharded
-// comparison does (docs/compare.md, "Shards and merge").
+// comparison does (docs/compare.md, "Shards and merge"). CLI plumbing, not installed.
 #include <string>
 #include <vector>
 
 #include "deltaseek/comparison.h"
-#include "deltaseek/part_file.h"
+#include "study/part_file.h"
 
 namespace deltaseek {
 

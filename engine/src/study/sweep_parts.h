@@ -3,32 +3,24 @@
 // Shards of a sweep (`deltaseek sweep --shard K/N`) and their merge (`deltaseek merge`):
 // the part file one shard writes, its content hash, and the checks and exact sums that
 // turn the parts of shards 1..N back into the result of the unsharded sweep
-// (docs/sweep.md, "Shards and merge"; docs/schemas/sweep-part.schema.json).
+// (docs/sweep.md, "Shards and merge"; docs/schemas/sweep-part.schema.json). CLI plumbing,
+// not installed: the library's own sources, the CLI and the tests include it.
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "deltaseek/part_file.h"
 #include "deltaseek/provenance.h"
+#include "deltaseek/reports.h"
 #include "deltaseek/scenario.h"
 #include "deltaseek/tiled_sweep.h"
+#include "study/part_file.h"
 
 namespace deltaseek {
 
 inline constexpr const char* kSweepPartFormat = "deltaseek sweep part";
 inline constexpr int kSweepPartVersion = 1;
 
-// What the sweep's table and JSON say of one change, so that they can be printed
-// without loading the scenario.
-struct ChangeLabel {
-    std::string id;
-    std::string observability_class;  // "" when the scenario gives none
-    std::string type;                 // to_string(ChangeType)
-    bool operator==(const ChangeLabel&) const = default;
-};
-
-// The labels of the scenario's changes, in scenario order.
-std::vector<ChangeLabel> change_labels(const Scenario& scenario);
+// ChangeLabel and change_labels() are public, in deltaseek/reports.h (sweep_json).
 
 // One shard's exact result, as its part file holds it.
 // content_hash is sweep_content_hash() of the header's provenance and backend.

@@ -1,5 +1,7 @@
 #pragma once
 
+// Not installed (engine/src is private): a library user has deltaseek/version.h.
+
 #include <string>
 
 namespace deltaseek {

@@ -2,7 +2,7 @@
 
 // What every part file of a sharded run starts with (sweep_parts.h for sweeps,
 // comparison_part.h for comparisons): which share it is, what it was computed from,
-// and the build that wrote it.
+// and the build that wrote it. CLI plumbing, not installed (engine/src is private).
 #include <string>
 
 #include "deltaseek/provenance.h"

@@ -1,10 +1,15 @@
 #pragma once
 
+// File writing of the CLI and the library's own writers (not installed: engine/src is
+// private). FileSet, which the report writers return, is public in deltaseek/file_set.h.
+
 #include <fstream>
 #include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "deltaseek/file_set.h"
 
 namespace deltaseek {
 
@@ -36,10 +41,6 @@ class AtomicFileWriter {
     std::ofstream out_;
     bool committed_ = false;
 };
-
-// Named file contents, written together into one folder. Names are relative paths
-// ("study.json", "meshes/wall.ply") without "..".
-using FileSet = std::vector<std::pair<std::string, std::string>>;
 
 // Writes every file of `files` into `dir` (created when missing; its parent must
 // exist) and touches nothing else there: files of other names, a user's notes beside
