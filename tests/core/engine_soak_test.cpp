@@ -52,6 +52,7 @@ struct Print {
     std::vector<std::uint64_t> scalars;
     std::vector<std::span<const double>> arrays;
     std::vector<std::shared_ptr<const void>> keep;  // what the arrays point into
+    std::string error;                              // what the call threw, if it did
 
     void add(double value) { scalars.push_back(std::bit_cast<std::uint64_t>(value)); }
     void add_int(std::int64_t value) {
@@ -135,7 +136,9 @@ struct Print {
 
 // Equal when every scalar is equal and every array holds the same bits.
 bool same(const Print& a, const Print& b) {
-    if (a.scalars != b.scalars || a.arrays.size() != b.arrays.size()) return false;
+    if (a.error != b.error || a.scalars != b.scalars ||
+        a.arrays.size() != b.arrays.size())
+        return false;
     for (std::size_t i = 0; i < a.arrays.size(); ++i) {
         if (a.arrays[i].size() != b.arrays[i].size()) return false;
         if (std::memcmp(a.arrays[i].data(), b.arrays[i].data(),
@@ -438,8 +441,7 @@ Print outcome(const Call& call, const Engine& engine) {
         return call.run(engine);
     } catch (const std::exception& error) {
         Print p;
-        p.add_int(-1);
-        p.add(std::string(error.what()));
+        p.error = error.what();
         return p;
     }
 }
@@ -481,6 +483,10 @@ TEST(EngineSoak, EightThreadsGiveTheSerialResults) {
         calls.push_back(calls_of(menu, t));
         for (const Call& call : calls[t]) expected[t].push_back(outcome(call, serial));
     }
+    // The mix has only valid arguments: a serial error would make the soak test vacuous.
+    for (int t = 0; t < kThreads; ++t)
+        for (std::size_t i = 0; i < calls[t].size(); ++i)
+            ASSERT_EQ(expected[t][i].error, "") << "serially: " << calls[t][i].what;
 
     const Engine engine =
         Engine::from_scene_folder(test::hall_b_dir());  // nothing lazy built

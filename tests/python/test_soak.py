@@ -272,7 +272,7 @@ def make_calls(menu, thread):
 def outcome(run, engine):
     try:
         return exact(run(engine))
-    except Exception as error:  # the same error serially and in threads is a result
+    except Exception as error:  # compared as well
         return ("raised", type(error).__name__, str(error))
 
 
@@ -281,6 +281,10 @@ def test_eight_threads_give_the_serial_results():
     menu = Menu(serial)
     calls = [make_calls(menu, t) for t in range(THREADS)]
     expected = [[outcome(run, serial) for _, run in calls[t]] for t in range(THREADS)]
+    # The mix has only valid arguments: a serial error would make the soak test vacuous.
+    raised = [(calls[t][i][0], e) for t in range(THREADS) for i, e in enumerate(expected[t])
+              if isinstance(e, tuple) and e and e[0] == "raised"]
+    assert not raised, f"serially: {raised[:3]}"
 
     engine = deltaseek.Engine.from_scene_folder(deltaseek.default_scene_dir())
     start = threading.Barrier(THREADS)
