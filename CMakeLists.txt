@@ -36,6 +36,9 @@ endif()
 if(DELTASEEK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # DS_ASSERT (kernels/include/deltaseek/kernels/assert.h) is on in the sanitizer builds
+  # and compiled out everywhere else (Release, Debug): docs/style.md, "Invariants are asserted".
+  add_compile_definitions(DELTASEEK_ASSERTS=1)
 endif()
 
 # Three libraries, each with its usage requirements (docs/library.md):
@@ -191,7 +194,8 @@ if(deltaseek_mpi_off)
 endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/engine/include/deltaseek
   ${PROJECT_SOURCE_DIR}/kernels/include/deltaseek ${deltaseek_generated}/include/deltaseek
-  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h"
+  REGEX "/kernels/assert\\.h$" EXCLUDE)  # DS_ASSERT: the libraries' own, no API
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/hall_b ${PROJECT_SOURCE_DIR}/scenes/robots
   ${PROJECT_SOURCE_DIR}/scenes/overlays DESTINATION ${DELTASEEK_INSTALL_DATADIR})
 install(EXPORT deltaseekTargets NAMESPACE deltaseek:: DESTINATION ${DELTASEEK_INSTALL_CMAKEDIR})

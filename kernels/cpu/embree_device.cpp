@@ -17,6 +17,7 @@
 #include "deltaseek/kernels/occlusion_kernel.h"
 
 #include "cpu/solid_boxes.h"
+#include "deltaseek/kernels/assert.h"
 
 #include <embree3/rtcore.h>
 
@@ -157,6 +158,8 @@ template <int N, typename Packet>
 void trace_packet(const Tracing& tracing, RTCIntersectContext* context,
                   void (*occluded_n)(const int*, RTCScene, RTCIntersectContext*, Packet*),
                   std::int32_t begin, std::uint8_t* occluded) {
+    DS_ASSERT(0 <= begin && begin < tracing.batch->count,
+              "a packet starts at a segment of the batch");
     const int lanes =
         static_cast<int>(std::min<std::int32_t>(N, tracing.batch->count - begin));
     Packet packet;
@@ -226,6 +229,8 @@ struct EmbreeScene::Impl {
     // One triangle geometry with id `id`, set up for exclusion, attached and committed.
     bool attach_triangles(unsigned id, const std::vector<float>& vertices,
                           const std::vector<unsigned>& indices) {
+        DS_ASSERT(vertices.size() % 3 == 0 && indices.size() % 3 == 0,
+                  "three floats per vertex, three indices per triangle");
         RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
         if (geometry == nullptr) return false;
         auto* vertex_buffer = static_cast<float*>(rtcSetNewGeometryBuffer(

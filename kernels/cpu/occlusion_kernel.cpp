@@ -10,6 +10,7 @@
 
 #include "cpu/embree_device.h"
 #include "cpu/sample_culling.h"
+#include "deltaseek/kernels/assert.h"
 #include "reference/segment_occluders.h"
 
 namespace deltaseek::kernels {
@@ -226,8 +227,12 @@ KernelStatus OcclusionKernel::count_visible(
         const Eigen::Isometry3d& pose = world_from_camera[p];
         cpu::cull_camera(prepared, cpu::make_frustum(pose, camera), &s.survivors,
                          &s.counters);
+        DS_ASSERT(static_cast<std::size_t>(s.survivors.count) <= s.occluded.size(),
+                  "an occlusion flag per survivor");
         impl.trace(pose.translation(), s.survivors, s.occluded.data());
         for (std::int32_t i = 0; i < s.survivors.count; ++i) {
+            DS_ASSERT(0 <= s.survivors.target[i] && s.survivors.target[i] < counts.rows(),
+                      "a survivor's target is a row of the count matrix");
             counts(s.survivors.target[i], p) += s.occluded[i] == 0 ? 1 : 0;
         }
     };
@@ -237,6 +242,8 @@ KernelStatus OcclusionKernel::count_visible(
     } else {
 #pragma omp parallel num_threads(threads)
         {
+            DS_ASSERT(omp_get_thread_num() < static_cast<int>(scratch.size()),
+                      "one scratch per thread of the team");
             ThreadScratch& s = scratch[omp_get_thread_num()];
 #pragma omp for schedule(dynamic, 16) nowait
             for (std::int64_t p = 0; p < camera_count; ++p) count_camera(p, s);

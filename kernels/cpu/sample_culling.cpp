@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <numeric>
+#include "deltaseek/kernels/assert.h"
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
@@ -64,6 +65,9 @@ std::int32_t cull_group_scalar(const CameraFrustum& f, const PreparedTargets& pr
                                const SampleGroup& group, std::int32_t target,
                                std::int32_t excluded, const SurvivorWriter& out,
                                std::int32_t n) {
+    DS_ASSERT(0 <= group.begin && group.begin <= group.end &&
+                  static_cast<std::size_t>(group.end) <= prepared.x.size(),
+              "a group's samples lie inside the prepared arrays");
     const double* px = prepared.x.data();
     const double* py = prepared.y.data();
     const double* pz = prepared.z.data();
@@ -215,6 +219,8 @@ PreparedTargets prepare_targets(std::span<const TargetSamples> targets) {
             i = j;
         }
         prepared.group_end = static_cast<std::int32_t>(out.groups.size());
+        DS_ASSERT(static_cast<std::int32_t>(out.x.size()) - first_sample == count,
+                  "the groups of a target hold each of its samples once");
         if (count > 0) {
             bounding_sphere(out.x, out.y, out.z, first_sample, first_sample + count,
                             &prepared.center, &prepared.radius);
@@ -320,6 +326,10 @@ void cull_camera(const PreparedTargets& prepared, const CameraFrustum& frustum,
             ++rejected;
             continue;
         }
+        DS_ASSERT(
+            0 <= target.group_begin && target.group_begin <= target.group_end &&
+                static_cast<std::size_t>(target.group_end) <= prepared.groups.size(),
+            "a target's groups lie inside PreparedTargets::groups");
         const bool one_group = target.group_end - target.group_begin == 1;
         bool tested = false;
         for (std::int32_t g = target.group_begin; g < target.group_end; ++g) {
@@ -330,6 +340,11 @@ void cull_camera(const PreparedTargets& prepared, const CameraFrustum& frustum,
                 continue;
             }
             tested = true;
+            // Every candidate is written before it is kept: the group needs its size
+            // plus the one spare slot of Survivors::reserve.
+            DS_ASSERT(
+                static_cast<std::size_t>(n) + (group.end - group.begin) < out->x.size(),
+                "Survivors were reserved for these prepared targets");
             n = cull_group(frustum, prepared, group, t, target.excluded_geometry, writer,
                            n);
         }

@@ -1,5 +1,6 @@
 #include "cpu/solid_boxes.h"
 
+#include "deltaseek/kernels/assert.h"
 #include "reference/segment_occluders.h"
 
 namespace deltaseek::kernels::cpu {
@@ -15,6 +16,8 @@ SolidBoxes::SolidBoxes(const std::vector<OrientedBox>& boxes) : boxes_(boxes) {
 
 void SolidBoxes::mark_interior_segments(const SegmentBatch& batch, double clearance,
                                         std::uint8_t* occluded) const noexcept {
+    DS_ASSERT(bounds_.size() == boxes_.size(), "one world bound per box");
+    DS_ASSERT(batch.count <= 0 || occluded != nullptr, "a flag per segment");
     const Eigen::Vector3d& origin = batch.origin;
     const Eigen::Vector3d pad = Eigen::Vector3d::Constant(clearance);
     for (std::size_t k = 0; k < boxes_.size(); ++k) {

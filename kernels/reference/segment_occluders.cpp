@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include "deltaseek/kernels/assert.h"
 
 namespace deltaseek::kernels::reference {
 namespace {
@@ -27,6 +28,9 @@ SegmentOccluders::SegmentOccluders(const OccluderScene& scene) : boxes_(scene.bo
     auto id = static_cast<std::int32_t>(scene.boxes.size());
     for (const TriangleMesh& mesh : scene.meshes) {
         for (const auto& t : mesh.triangles) {
+            DS_ASSERT(t[0] < mesh.vertices.size() && t[1] < mesh.vertices.size() &&
+                          t[2] < mesh.vertices.size(),
+                      "OcclusionKernel::create checked every triangle index");
             triangles_.push_back({mesh.vertices[t[0]].cast<double>(),
                                   mesh.vertices[t[1]].cast<double>(),
                                   mesh.vertices[t[2]].cast<double>(), id});
@@ -50,6 +54,8 @@ bool trim_segment(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
 bool SegmentOccluders::is_occluded(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
                                    std::int32_t excluded_geometry,
                                    double clearance) const noexcept {
+    DS_ASSERT(excluded_geometry >= -1 && excluded_geometry < geometry_count_,
+              "excluded_geometry is -1 or a geometry id (checked by prepare)");
     Eigen::Vector3d a, b;
     if (!trim_segment(from, to, clearance, &a, &b)) return false;
     for (std::size_t i = 0; i < boxes_.size(); ++i) {

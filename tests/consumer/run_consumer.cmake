@@ -39,14 +39,15 @@ foreach(file lib/cmake/deltaseek/deltaseekConfig.cmake
 endforeach()
 # The CLI's plumbing is not API: atomic file writing, build information and the part-file
 # codecs live in engine/src (io/, study/) and are never installed, nor included by a
-# header that is (docs/library.md, "Installing").
+# header that is (docs/library.md, "Installing"). Nor is DS_ASSERT (kernels/assert.h).
 file(GLOB_RECURSE installed_headers RELATIVE ${prefix}/include ${prefix}/include/*.h)
 list(LENGTH installed_headers installed_header_count)
 list(FIND installed_headers deltaseek/core.h core_index)
 if(installed_header_count LESS 20 OR core_index EQUAL -1)
   message(FATAL_ERROR "only ${installed_header_count} headers in ${prefix}/include")
 endif()
-foreach(name atomic_file.h part_file.h sweep_parts.h comparison_part.h build_info.h)
+foreach(name atomic_file.h part_file.h sweep_parts.h comparison_part.h build_info.h
+             kernels/assert.h)
   if(EXISTS ${prefix}/include/deltaseek/${name})
     message(FATAL_ERROR "installed, but CLI plumbing: include/deltaseek/${name}")
   endif()

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "deltaseek/error.h"
+#include "deltaseek/kernels/assert.h"
 #include "path/page_memory.h"
 
 namespace deltaseek {
@@ -211,6 +212,9 @@ const Steps* run_steps(const PaddedGrid& padded, const GridCell& source,
     Steps* const steps = ws.steps;
     std::uint8_t* const settled = ws.settled;
 
+    DS_ASSERT(0 <= source.row && source.row < padded.rows && 0 <= source.col &&
+                  source.col < padded.cols,
+              "the field's source is a cell of the grid");
     const std::int32_t start = (source.row + 1) * width + source.col + 1;
     steps[start] = Steps{0, 0};
     ws.buckets[0].push_back(start);
@@ -225,6 +229,11 @@ const Steps* run_steps(const PaddedGrid& padded, const GridCell& source,
         // Steps never land in this bucket, so it does not grow while it is read.
         for (const std::int32_t index : bucket) {
             if (settled[index]) continue;  // a stale or repeated entry
+            // The blocked border ring is never settled, so all 8 neighbours of a
+            // settled cell lie inside the padded grid.
+            DS_ASSERT(index > width &&
+                          static_cast<std::size_t>(index) + width + 1 < padded.size,
+                      "a settled cell is inside the blocked border");
             settled[index] = 1;
             const Steps s = steps[index];
             max_edges = std::max(max_edges, s.edges);
@@ -234,6 +243,11 @@ const Steps* run_steps(const PaddedGrid& padded, const GridCell& source,
             const double edge_key = steps_key(by_edge.edges, by_edge.diagonals);
             const double diagonal_key =
                 steps_key(by_diagonal.edges, by_diagonal.diagonals);
+            DS_ASSERT(static_cast<std::size_t>(edge_key) == b + 1,
+                      "an edge step moves exactly one bucket on");
+            DS_ASSERT(static_cast<std::size_t>(diagonal_key) == b + 1 ||
+                          static_cast<std::size_t>(diagonal_key) == b + 2,
+                      "a diagonal step moves one or two buckets on");
             std::vector<std::int32_t>& edge_bucket =
                 ws.buckets[static_cast<std::size_t>(edge_key) & 3];
             std::vector<std::int32_t>& diagonal_bucket =

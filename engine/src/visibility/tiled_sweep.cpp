@@ -1,4 +1,5 @@
 #include "deltaseek/tiled_sweep.h"
+#include "deltaseek/kernels/assert.h"
 
 #include <algorithm>
 #include <exception>
@@ -30,6 +31,9 @@ namespace {
 // Adds `next`'s counts and figures to `into` and keeps the preferred best: the same
 // whatever the order of the parts, so threads may add tiles as they finish them.
 void add_counts(SweepPart& into, const SweepPart& next) {
+    DS_ASSERT(next.admissible.size() == into.admissible.size() &&
+                  next.best.size() == into.best.size(),
+              "parts of one sweep score the same changes");
     into.poses += next.poses;
     for (std::size_t c = 0; c < into.admissible.size(); ++c) {
         into.admissible[c] += next.admissible[c];
@@ -166,6 +170,8 @@ SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
                                 std::vector<SensorPose>& poses, EvidenceCounts& counts) {
         const std::int64_t first = first_base + t * tile_bases;
         const std::int64_t end = std::min(end_base, first + tile_bases);
+        DS_ASSERT(first_base <= first && first < end,
+                  "a tile holds base poses of the range");
         sensor_poses(candidates, robot, sensor, first, end, poses);
         cameras.clear();
         for (const SensorPose& pose : poses) cameras.push_back(pose.world_from_camera);
@@ -213,6 +219,7 @@ SweepPart sweep_tiled(const ChangeScorer& scorer, const Robot& robot,
             std::vector<Eigen::Isometry3d> cameras;
             std::vector<SensorPose> poses;
             EvidenceCounts counts;
+            DS_ASSERT(omp_get_thread_num() < threads, "one part per thread of the team");
             SweepPart& mine = partial[static_cast<std::size_t>(omp_get_thread_num())];
 #pragma omp for schedule(dynamic, 1)
             for (std::int64_t t = 0; t < tiles; ++t) {
