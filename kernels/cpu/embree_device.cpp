@@ -25,6 +25,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <new>
@@ -34,24 +35,57 @@
 namespace deltaseek::kernels::cpu {
 namespace {
 
-// Written by Embree's error callback from any thread: the first error wins.
+const char* error_name(int code) {
+    switch (code) {
+        case RTC_ERROR_NONE:
+            return "RTC_ERROR_NONE";
+        case RTC_ERROR_INVALID_ARGUMENT:
+            return "RTC_ERROR_INVALID_ARGUMENT";
+        case RTC_ERROR_INVALID_OPERATION:
+            return "RTC_ERROR_INVALID_OPERATION";
+        case RTC_ERROR_OUT_OF_MEMORY:
+            return "RTC_ERROR_OUT_OF_MEMORY";
+        case RTC_ERROR_UNSUPPORTED_CPU:
+            return "RTC_ERROR_UNSUPPORTED_CPU";
+        case RTC_ERROR_CANCELLED:
+            return "RTC_ERROR_CANCELLED";
+        default:
+            return "RTC_ERROR_UNKNOWN";
+    }
+}
+
+// Written by Embree's error callback from any thread: the first error wins. `call` is
+// the Embree call the adapter is making (set by create, "rtcOccluded" once committed).
 struct ErrorSink {
     std::atomic<int> code{RTC_ERROR_NONE};
+    std::atomic<const char*> call{"rtcNewDevice"};
     std::atomic<bool> message_ready{false};
-    std::array<char, 256> message{};
+    std::array<char, 512> message{};
 };
 
-// Never throws through Embree's C frames: copies into a fixed buffer, no allocation.
+// Never throws through Embree's C frames: formats into a fixed buffer, no allocation.
 void record_error(void* user, RTCError code, const char* text) noexcept {
     auto* sink = static_cast<ErrorSink*>(user);
     int expected = RTC_ERROR_NONE;
     if (sink->code.compare_exchange_strong(expected, static_cast<int>(code))) {
-        if (text != nullptr) {
-            std::strncpy(sink->message.data(), text, sink->message.size() - 1);
-        }
+        std::snprintf(sink->message.data(), sink->message.size(), "%s: %s: %s",
+                      sink->call.load(), error_name(code),
+                      text != nullptr ? text : "(no text)");
         sink->message_ready.store(true, std::memory_order_release);
     }
 }
+
+// Copies the error text out of a scene that is about to be discarded.
+void copy_error(const char* text, std::string* error) noexcept {
+    if (error == nullptr) return;
+    try {
+        *error = text;
+    } catch (...) {
+        // No memory for the text: the status still says what failed.
+    }
+}
+
+EmbreeScene::DeviceHook device_hook = nullptr;
 
 KernelStatus status_from(int code) {
     if (code == RTC_ERROR_NONE) return KernelStatus::kOk;
@@ -227,12 +261,16 @@ struct EmbreeScene::Impl {
     bool failed() const { return errors.code.load() != RTC_ERROR_NONE; }
 
     // One triangle geometry with id `id`, set up for exclusion, attached and committed.
+    void calling(const char* call) { errors.call.store(call); }
+
     bool attach_triangles(unsigned id, const std::vector<float>& vertices,
                           const std::vector<unsigned>& indices) {
         DS_ASSERT(vertices.size() % 3 == 0 && indices.size() % 3 == 0,
                   "three floats per vertex, three indices per triangle");
+        calling("rtcNewGeometry");
         RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
         if (geometry == nullptr) return false;
+        calling("rtcSetNewGeometryBuffer");
         auto* vertex_buffer = static_cast<float*>(rtcSetNewGeometryBuffer(
             geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
             vertices.size() / 3));
@@ -242,14 +280,19 @@ struct EmbreeScene::Impl {
         if (vertex_buffer != nullptr && index_buffer != nullptr) {
             std::copy(vertices.begin(), vertices.end(), vertex_buffer);
             std::copy(indices.begin(), indices.end(), index_buffer);
+            calling("rtcSetGeometryBuildQuality");
             rtcSetGeometryBuildQuality(geometry, RTC_BUILD_QUALITY_HIGH);
+            calling("rtcSetGeometryMask");
             if (exclude_by_mask) {
                 rtcSetGeometryMask(geometry, 1u << id);
             } else {
                 rtcSetGeometryMask(geometry, 0xFFFFFFFFu);
+                calling("rtcSetGeometryOccludedFilterFunction");
                 rtcSetGeometryOccludedFilterFunction(geometry, skip_excluded_geometry);
             }
+            calling("rtcCommitGeometry");
             rtcCommitGeometry(geometry);
+            calling("rtcAttachGeometryByID");
             rtcAttachGeometryByID(scene, geometry, id);
         }
         rtcReleaseGeometry(geometry);
@@ -260,11 +303,28 @@ struct EmbreeScene::Impl {
 EmbreeScene::EmbreeScene(std::unique_ptr<Impl> impl) noexcept : impl_(std::move(impl)) {}
 EmbreeScene::~EmbreeScene() = default;
 
+void EmbreeScene::set_device_hook_for_testing(DeviceHook hook) noexcept {
+    device_hook = hook;
+}
+
 KernelStatus EmbreeScene::create(const OccluderScene& scene, int threads,
-                                 std::unique_ptr<EmbreeScene>* out,
-                                 Exclusion exclusion) noexcept {
+                                 std::unique_ptr<EmbreeScene>* out, Exclusion exclusion,
+                                 std::string* error) noexcept {
     try {
         auto impl = std::make_unique<Impl>();
+        // The first error Embree reported, its text carried out before impl goes.
+        const auto failure = [&impl, error] {
+            const int code = impl->errors.code.load();
+            if (code == RTC_ERROR_NONE) {  // a null handle with no error reported
+                copy_error((std::string(impl->errors.call.load()) +
+                            ": failed, Embree reported no error")
+                               .c_str(),
+                           error);
+                return KernelStatus::kDeviceError;
+            }
+            copy_error(impl->errors.message.data(), error);
+            return status_from(code);
+        };
         impl->solid_boxes = SolidBoxes(scene.boxes);
         // Masks skip excluded geometry inside traversal; the filter costs a callback per
         // candidate hit (packets about 13 % slower on Hall B).
@@ -274,15 +334,29 @@ KernelStatus EmbreeScene::create(const OccluderScene& scene, int threads,
         // Open3D's rtcNewDevice(NULL) took every core (#5384): the count is ours.
         const std::string config = "threads=" + std::to_string(std::max(1, threads));
         impl->device = rtcNewDevice(config.c_str());
-        if (impl->device == nullptr) return status_from(rtcGetDeviceError(nullptr));
+        if (impl->device == nullptr) {
+            // No device, no callback: Embree gives the code alone.
+            const int code = rtcGetDeviceError(nullptr);
+            copy_error((std::string("rtcNewDevice: ") + error_name(code)).c_str(), error);
+            return status_from(code == RTC_ERROR_NONE ? RTC_ERROR_UNKNOWN : code);
+        }
         rtcSetDeviceErrorFunction(impl->device, record_error, &impl->errors);
+        impl->calling("rtcGetDeviceProperty");
+        if (device_hook != nullptr) device_hook(impl->device);
         const bool supported =
             impl->exclude_by_mask
                 ? rtcGetDeviceProperty(impl->device,
                                        RTC_DEVICE_PROPERTY_RAY_MASK_SUPPORTED) != 0
                 : rtcGetDeviceProperty(
                       impl->device, RTC_DEVICE_PROPERTY_FILTER_FUNCTION_SUPPORTED) != 0;
-        if (!supported) return KernelStatus::kDeviceError;  // no way to exclude geometry
+        if (impl->failed()) return failure();
+        if (!supported) {  // no way to exclude geometry
+            copy_error(impl->exclude_by_mask
+                           ? "rtcGetDeviceProperty: the device has no ray masks"
+                           : "rtcGetDeviceProperty: the device has no filter functions",
+                       error);
+            return KernelStatus::kDeviceError;
+        }
         if (rtcGetDeviceProperty(impl->device,
                                  RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED)) {
             impl->packet_width = 16;
@@ -294,11 +368,15 @@ KernelStatus EmbreeScene::create(const OccluderScene& scene, int threads,
             impl->packet_width = 4;
         }
 
+        if (impl->failed()) return failure();
+        impl->calling("rtcNewScene");
         impl->scene = rtcNewScene(impl->device);
-        if (impl->scene == nullptr) return status_from(impl->errors.code.load());
+        if (impl->scene == nullptr || impl->failed()) return failure();
         // Watertight triangle tests: a segment must not slip between a face's two
         // triangles.
+        impl->calling("rtcSetSceneFlags");
         rtcSetSceneFlags(impl->scene, RTC_SCENE_FLAG_ROBUST);
+        impl->calling("rtcSetSceneBuildQuality");
         rtcSetSceneBuildQuality(impl->scene, RTC_BUILD_QUALITY_HIGH);
 
         // Boxes as 12 triangles over their 8 corners; corner bit 0/1/2 = +x/+y/+z half.
@@ -327,9 +405,7 @@ KernelStatus EmbreeScene::create(const OccluderScene& scene, int threads,
                 vertices.push_back(static_cast<float>(p.y()));
                 vertices.push_back(static_cast<float>(p.z()));
             }
-            if (!impl->attach_triangles(id++, vertices, box_indices)) {
-                return status_from(impl->errors.code.load());
-            }
+            if (!impl->attach_triangles(id++, vertices, box_indices)) return failure();
         }
         for (const TriangleMesh& mesh : scene.meshes) {
             const unsigned mesh_id = id++;
@@ -342,13 +418,13 @@ KernelStatus EmbreeScene::create(const OccluderScene& scene, int threads,
             }
             for (const auto& t : mesh.triangles)
                 indices.insert(indices.end(), t.begin(), t.end());
-            if (!impl->attach_triangles(mesh_id, vertices, indices)) {
-                return status_from(impl->errors.code.load());
-            }
+            if (!impl->attach_triangles(mesh_id, vertices, indices)) return failure();
         }
         // Commit at build time: queries are const and never commit (Open3D #6050).
+        impl->calling("rtcCommitScene");
         rtcCommitScene(impl->scene);
-        if (impl->failed()) return status_from(impl->errors.code.load());
+        if (impl->failed()) return failure();
+        impl->calling("rtcOccluded");  // from here on, errors come from queries
         out->reset(new EmbreeScene(std::move(impl)));
         return KernelStatus::kOk;
     } catch (const std::bad_alloc&) {

@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 
 #include "cpu/segment_batch.h"
 #include "deltaseek/kernels/types.h"
@@ -31,10 +32,12 @@ enum class Exclusion {
 class EmbreeScene {
   public:
     // threads goes to the device config ("threads=N"). Inputs must be valid. Returns
-    // kDeviceError / kOutOfMemory with the first error Embree reported.
-    [[nodiscard]] static KernelStatus create(
-        const OccluderScene& scene, int threads, std::unique_ptr<EmbreeScene>* out,
-        Exclusion exclusion = Exclusion::kAuto) noexcept;
+    // kDeviceError / kOutOfMemory with the first error Embree reported; *error, when
+    // given, then receives its text as first_error_message() words it.
+    [[nodiscard]] static KernelStatus create(const OccluderScene& scene, int threads,
+                                             std::unique_ptr<EmbreeScene>* out,
+                                             Exclusion exclusion = Exclusion::kAuto,
+                                             std::string* error = nullptr) noexcept;
     ~EmbreeScene();
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;
@@ -50,7 +53,16 @@ class EmbreeScene {
     bool excludes_by_mask() const noexcept;
     // kOk, or the status of the first error Embree reported (at build or in a query).
     KernelStatus first_error() const noexcept;
+    // That error as "CALL: RTC_ERROR_NAME: Embree's text", CALL the Embree call the
+    // adapter was making (rtcCommitScene, ...; rtcOccluded for any query); "" when none.
     const char* first_error_message() const noexcept;
+
+    // Test hook (tests/kernels/embree_device_test.cpp): when set, create() calls it with
+    // each new device (an RTCDevice), its error callback installed, just before its
+    // rtcGetDeviceProperty queries, so a test can make Embree report a real error there.
+    // nullptr (the default): none. Not thread-safe; for tests only.
+    using DeviceHook = void (*)(void* device);
+    static void set_device_hook_for_testing(DeviceHook hook) noexcept;
 
   private:
     struct Impl;

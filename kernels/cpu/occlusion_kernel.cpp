@@ -123,10 +123,14 @@ OcclusionKernel::~OcclusionKernel() = default;
 
 const KernelOptions& OcclusionKernel::options() const noexcept { return impl_->options; }
 int OcclusionKernel::geometry_count() const noexcept { return impl_->geometry_count; }
+const char* OcclusionKernel::error_message() const noexcept {
+    return impl_->embree ? impl_->embree->first_error_message() : "";
+}
 
 KernelStatus OcclusionKernel::create(const OccluderScene& scene,
                                      const KernelOptions& options,
-                                     std::unique_ptr<OcclusionKernel>* out) noexcept {
+                                     std::unique_ptr<OcclusionKernel>* out,
+                                     std::string* error) noexcept {
     if (out == nullptr || options.threads < 1 || !std::isfinite(options.end_clearance) ||
         options.end_clearance < 0.0 || !is_valid_scene(scene)) {
         return KernelStatus::kInvalidArgument;
@@ -136,8 +140,8 @@ KernelStatus OcclusionKernel::create(const OccluderScene& scene,
         impl->options = options;
         impl->geometry_count = static_cast<int>(scene.boxes.size() + scene.meshes.size());
         if (options.backend == Backend::kEmbree) {
-            const KernelStatus status =
-                cpu::EmbreeScene::create(scene, options.threads, &impl->embree);
+            const KernelStatus status = cpu::EmbreeScene::create(
+                scene, options.threads, &impl->embree, cpu::Exclusion::kAuto, error);
             if (status != KernelStatus::kOk) return status;
         } else {
             impl->scalar = std::make_unique<reference::SegmentOccluders>(scene);

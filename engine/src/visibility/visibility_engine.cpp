@@ -35,9 +35,14 @@ struct VisibilityEngine::Impl {
 
 namespace {
 
-[[noreturn]] void fail(const char* call, kernels::KernelStatus status) {
-    throw std::runtime_error(std::string(call) +
-                             " failed: " + kernels::to_string(status));
+// "OcclusionKernel::create failed: device error: rtcCommitScene:
+// RTC_ERROR_OUT_OF_MEMORY: <Embree's text>": the call, the status and, when the ray
+// tracer reported one, its first error.
+[[noreturn]] void fail(const char* call, kernels::KernelStatus status,
+                       const std::string& detail = {}) {
+    std::string message = std::string(call) + " failed: " + kernels::to_string(status);
+    if (!detail.empty()) message += ": " + detail;
+    throw std::runtime_error(message);
 }
 
 kernels::TriangleMesh kernel_mesh(const TriangleMesh& mesh) {
@@ -66,7 +71,7 @@ CountMatrix count_visible(const kernels::OcclusionKernel& kernel, const Targets&
             kernel.count_visible(targets, cameras, kernel_camera(camera), &counts,
                                  stats != nullptr ? &kernel_stats : nullptr);
         status != kernels::KernelStatus::kOk) {
-        fail("OcclusionKernel::count_visible", status);
+        fail("OcclusionKernel::count_visible", status, kernel.error_message());
     }
     if (stats != nullptr) *stats = visibility_stats(kernel_stats);
     return counts;
@@ -115,10 +120,11 @@ VisibilityEngine::VisibilityEngine(const Scene& scene,
     kernels::KernelOptions kernel_options;
     kernel_options.backend = kernel_backend(options.backend);
     kernel_options.threads = options.threads;
-    if (const auto status =
-            kernels::OcclusionKernel::create(occluders, kernel_options, &impl_->kernel);
+    std::string kernel_error;
+    if (const auto status = kernels::OcclusionKernel::create(
+            occluders, kernel_options, &impl_->kernel, &kernel_error);
         status != kernels::KernelStatus::kOk) {
-        fail("OcclusionKernel::create", status);
+        fail("OcclusionKernel::create", status, kernel_error);
     }
 }
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -56,10 +57,13 @@ class OcclusionKernel {
     // Geometry ids: boxes first (0 .. boxes-1), then meshes. Returns kInvalidArgument for
     // a non-finite value, a negative half extent, a box rotation not orthonormal (1e-7),
     // a triangle index out of range, threads < 1 or a negative clearance; kDeviceError /
-    // kOutOfMemory when Embree fails. *out is set only on kOk.
-    [[nodiscard]] static KernelStatus create(
-        const OccluderScene& scene, const KernelOptions& options,
-        std::unique_ptr<OcclusionKernel>* out) noexcept;
+    // kOutOfMemory when Embree fails, and then *error, when given, receives Embree's
+    // first error as "CALL: RTC_ERROR_NAME: Embree's text" (rtcCommitScene, ...). *out is
+    // set only on kOk.
+    [[nodiscard]] static KernelStatus create(const OccluderScene& scene,
+                                             const KernelOptions& options,
+                                             std::unique_ptr<OcclusionKernel>* out,
+                                             std::string* error = nullptr) noexcept;
     ~OcclusionKernel();
     OcclusionKernel(const OcclusionKernel&) = delete;
     OcclusionKernel& operator=(const OcclusionKernel&) = delete;
@@ -99,6 +103,11 @@ class OcclusionKernel {
 
     const KernelOptions& options() const noexcept;
     int geometry_count() const noexcept;  // boxes + meshes
+    // The first error the ray tracer reported in a query, for a count_visible that
+    // returned kDeviceError / kOutOfMemory: "rtcOccluded: RTC_ERROR_NAME: Embree's text".
+    // "" when there was none (and always with Backend::kScalar). Errors are sticky: the
+    // first one stays.
+    const char* error_message() const noexcept;
 
   private:
     struct Impl;
