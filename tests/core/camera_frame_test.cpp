@@ -9,29 +9,18 @@
 #include <gtest/gtest.h>
 
 #include "deltaseek/core.h"
+#include "pose_values.h"
 #include "test_paths.h"
 
 namespace deltaseek {
 namespace {
 
+using test::admissible_counts;
+using test::row_major;
+
 const Engine& hall_b() {
     static const Engine engine = Engine::from_scene_folder(test::hall_b_dir());
     return engine;
-}
-
-std::vector<int> admissible_counts(const EvidenceCounts& counts) {
-    std::vector<int> result(counts.changes(), 0);
-    for (int c = 0; c < counts.changes(); ++c)
-        for (int p = 0; p < counts.poses(); ++p) result[c] += counts.admissible(c, p);
-    return result;
-}
-
-std::vector<double> row_major(std::span<const Eigen::Isometry3d> poses) {
-    std::vector<double> values;
-    for (const Eigen::Isometry3d& pose : poses)
-        for (int r = 0; r < 4; ++r)
-            for (int c = 0; c < 4; ++c) values.push_back(pose.matrix()(r, c));
-    return values;
 }
 
 const std::vector<int> kPaperChassisCounts{30, 23, 0, 0, 10, 14, 16, 29};

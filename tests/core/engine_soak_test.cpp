@@ -38,6 +38,7 @@
 #include <gtest/gtest.h>
 
 #include "deltaseek/core.h"
+#include "pose_values.h"
 #include "test_paths.h"
 
 namespace deltaseek {
@@ -186,24 +187,6 @@ Menu make_menu(const Engine& engine) {
     return menu;
 }
 
-std::vector<double> matrices(std::span<const Eigen::Isometry3d> poses) {
-    std::vector<double> values;
-    for (const Eigen::Isometry3d& pose : poses)
-        for (int r = 0; r < 4; ++r)
-            for (int c = 0; c < 4; ++c) values.push_back(pose.matrix()(r, c));
-    return values;
-}
-
-std::vector<double> quaternions(std::span<const Eigen::Isometry3d> poses) {
-    std::vector<double> values;
-    for (const Eigen::Isometry3d& pose : poses) {
-        const Eigen::Quaterniond q(pose.linear());
-        values.insert(values.end(), {pose.translation().x(), pose.translation().y(),
-                                     pose.translation().z(), q.x(), q.y(), q.z(), q.w()});
-    }
-    return values;
-}
-
 class Draw {
   public:
     Draw(const Menu& menu, int thread) : menu_(menu), rng_(1000 + thread) {}
@@ -277,8 +260,9 @@ Call score_batch(Draw& draw) {
     const auto poses = draw.poses(2 + draw.below(7), frame);
     const PoseLayout layout =
         draw.below(2) == 0 ? PoseLayout::kMatrix4x4 : PoseLayout::kPositionQuaternion;
-    const std::vector<double> values =
-        layout == PoseLayout::kMatrix4x4 ? matrices(poses) : quaternions(poses);
+    const std::vector<double> values = layout == PoseLayout::kMatrix4x4
+                                           ? test::row_major(poses)
+                                           : test::position_quaternion(poses);
     return {"score_changes(" + std::to_string(poses.size()) + " poses, PoseArray " +
                 (layout == PoseLayout::kMatrix4x4 ? "4x4, " : "x y z q, ") +
                 to_string(frame) + ")",
@@ -300,7 +284,7 @@ Call score_elements(Draw& draw) {
                     return p;
                 }};
     }
-    const std::vector<double> values = quaternions(poses);
+    const std::vector<double> values = test::position_quaternion(poses);
     return {"score_elements(PoseArray)", [ids, values, frame](const Engine& e) {
                 Print p;
                 p.add(e.score_elements(

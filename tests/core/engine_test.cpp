@@ -9,39 +9,19 @@
 
 #include "deltaseek/core.h"
 #include "deltaseek/study.h"
+#include "pose_values.h"
 #include "test_paths.h"
 
 namespace deltaseek {
 namespace {
 
+using test::admissible_counts;
+using test::position_quaternion;
+using test::row_major;
+
 const Engine& hall_b() {
     static const Engine engine = Engine::from_scene_folder(test::hall_b_dir());
     return engine;
-}
-
-std::vector<double> row_major(std::span<const Eigen::Isometry3d> poses) {
-    std::vector<double> values;
-    for (const Eigen::Isometry3d& pose : poses)
-        for (int r = 0; r < 4; ++r)
-            for (int c = 0; c < 4; ++c) values.push_back(pose.matrix()(r, c));
-    return values;
-}
-
-std::vector<double> position_quaternion(std::span<const Eigen::Isometry3d> poses) {
-    std::vector<double> values;
-    for (const Eigen::Isometry3d& pose : poses) {
-        const Eigen::Quaterniond q(pose.linear());
-        values.insert(values.end(), {pose.translation().x(), pose.translation().y(),
-                                     pose.translation().z(), q.x(), q.y(), q.z(), q.w()});
-    }
-    return values;
-}
-
-std::vector<int> admissible_counts(const EvidenceCounts& counts) {
-    std::vector<int> result(counts.changes(), 0);
-    for (int c = 0; c < counts.changes(); ++c)
-        for (int p = 0; p < counts.poses(); ++p) result[c] += counts.admissible(c, p);
-    return result;
 }
 
 PlanOptions plan(Configuration configuration) {
