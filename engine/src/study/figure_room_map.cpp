@@ -772,22 +772,15 @@ Figure room_map_figure(const StudyResult& result, const SceneBundle& bundle,
     if (!key_rows.empty()) {
         const double key_width = wide ? content_width : kLegendWidth;
         doc.begin_group("change key");
-        svg::Style frame_style;
-        frame_style.fill = "#ffffff";
-        frame_style.stroke = "#888888";
-        frame_style.stroke_width = 0.8;
-        doc.rect(legend_left, key_top, key_width, key_height, frame_style);
-        svg::TextStyle heading_style;
-        heading_style.size = 12.0;
-        heading_style.bold = true;
-        doc.text(legend_left + 8.0, key_top + 20.0, "Change key", heading_style);
+        const double first_row = svg::legend_frame(doc, legend_left, key_top, key_width,
+                                                   key_height, "Change key");
         svg::TextStyle row_style;
         row_style.size = 11.0;
         for (std::size_t i = 0; i < key_rows.size(); ++i) {
             const int column = static_cast<int>(i) / key_lines;
             const int line = static_cast<int>(i) % key_lines;
             doc.text(legend_left + 8.0 + column * key_column,
-                     key_top + 8.0 + 18.0 + 17.0 * line + 12.5, key_rows[i], row_style);
+                     first_row + 17.0 * line + 12.5, key_rows[i], row_style);
         }
         doc.end_group();
     }

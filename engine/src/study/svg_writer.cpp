@@ -275,10 +275,8 @@ double legend_height(std::string_view heading, std::size_t entries) {
            kLegendRow * static_cast<double>(entries);
 }
 
-double legend(Document& doc, double x, double y, double width, std::string_view heading,
-              const std::vector<LegendEntry>& entries) {
-    const double height = legend_height(heading, entries.size());
-    doc.begin_group("legend");
+double legend_frame(Document& doc, double x, double y, double width, double height,
+                    std::string_view heading) {
     Style frame;
     frame.fill = "#ffffff";
     frame.fill_opacity = 0.92;
@@ -293,6 +291,14 @@ double legend(Document& doc, double x, double y, double width, std::string_view 
         doc.text(x + kLegendPadding, row + 12.0, heading, bold);
         row += kLegendHeading;
     }
+    return row;
+}
+
+double legend(Document& doc, double x, double y, double width, std::string_view heading,
+              const std::vector<LegendEntry>& entries) {
+    const double height = legend_height(heading, entries.size());
+    doc.begin_group("legend");
+    double row = legend_frame(doc, x, y, width, height, heading);
     TextStyle label;
     label.size = kLegendText;
     for (const LegendEntry& entry : entries) {

@@ -124,6 +124,11 @@ struct LegendEntry {
 double legend(Document& doc, double x, double y, double width, std::string_view heading,
               const std::vector<LegendEntry>& entries);
 
+// legend()'s frame and bold heading alone, for a box whose rows are drawn by the
+// caller; returns the top of the first row (rows are legend_height()'s 17 px apart).
+double legend_frame(Document& doc, double x, double y, double width, double height,
+                    std::string_view heading);
+
 // The height legend() will take for `entries` rows.
 double legend_height(std::string_view heading, std::size_t entries);
 
