@@ -33,8 +33,7 @@ std::string located(const std::string& file, int line, const std::string& messag
     if (file.empty()) {
         where = "<input>";
     } else if (file.size() > 4096) {
-        where = file.substr(0, kMaxQuotedValue) + "... (" + std::to_string(file.size()) +
-                " characters)";
+        where = cut_value(file);
     } else {
         where = file;
     }
