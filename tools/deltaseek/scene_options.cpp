@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <limits>
 #include <thread>
 
 #include "io/atomic_file.h"
@@ -176,17 +175,12 @@ void require_candidates(const CandidateSet& candidates, const CandidateOptions& 
         }
     }
     if (options.room && !inputs.scene.nominal.elements.empty()) {
-        // The candidate grid spans the element centres +- grid_margin: a rectangle
-        // beside it holds no grid point at all, obstacles or not.
-        Eigen::Vector2d lo =
-            Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-        Eigen::Vector2d hi = -lo;
-        for (const Element& e : inputs.scene.nominal.elements) {
-            lo = lo.cwiseMin(e.pose.xyz.head<2>());
-            hi = hi.cwiseMax(e.pose.xyz.head<2>());
-        }
-        lo.array() -= options.grid_margin;
-        hi.array() += options.grid_margin;
+        // A rectangle beside the candidate grid's extent holds no grid point at all,
+        // obstacles or not.
+        const Eigen::AlignedBox2d extent =
+            candidate_grid_extent(inputs.scene.nominal, options);
+        const Eigen::Vector2d lo = extent.min();
+        const Eigen::Vector2d hi = extent.max();
         const std::array<double, 4>& r = *options.room;
         if (r[2] < lo.x() || r[0] > hi.x() || r[3] < lo.y() || r[1] > hi.y()) {
             char extent[160];

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "deltaseek/footprint.h"
 #include "deltaseek/scene.h"
@@ -52,6 +53,11 @@ struct CandidateSet {
 // The headings of `count` equally spaced yaws in the reference order and values:
 // for 4, {0, 1.5707963, 3.1415927, -1.5707963}.
 std::vector<double> candidate_yaws(int count);
+
+// The rectangle the candidate grid spans: the element centres +- options.grid_margin
+// (empty for a scene without elements). The grid starts at its lower corner.
+Eigen::AlignedBox2d candidate_grid_extent(const Scene& nominal,
+                                          const CandidateOptions& options);
 
 CandidateSet generate_candidates(const Scene& nominal, const CandidateOptions& options);
 

@@ -70,19 +70,24 @@ std::vector<double> candidate_yaws(int count) {
     return yaws;
 }
 
+Eigen::AlignedBox2d candidate_grid_extent(const Scene& nominal,
+                                          const CandidateOptions& options) {
+    Eigen::AlignedBox2d extent;  // empty
+    for (const Element& e : nominal.elements) extent.extend(e.pose.xyz.head<2>());
+    if (!extent.isEmpty()) {
+        extent.min().array() -= options.grid_margin;
+        extent.max().array() += options.grid_margin;
+    }
+    return extent;
+}
+
 CandidateSet generate_candidates(const Scene& nominal, const CandidateOptions& options) {
     if (!(options.spacing > 0.0)) throw std::invalid_argument("spacing must be > 0");
     CandidateSet set;
     if (nominal.elements.empty()) return set;
-    Eigen::Vector2d lo =
-        Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
-    Eigen::Vector2d hi = -lo;
-    for (const Element& e : nominal.elements) {
-        lo = lo.cwiseMin(e.pose.xyz.head<2>());
-        hi = hi.cwiseMax(e.pose.xyz.head<2>());
-    }
-    lo.array() -= options.grid_margin;
-    hi.array() += options.grid_margin;
+    const Eigen::AlignedBox2d extent = candidate_grid_extent(nominal, options);
+    const Eigen::Vector2d lo = extent.min();
+    const Eigen::Vector2d hi = extent.max();
     set.grid_origin = lo;
 
     std::vector<const Element*> blocking;
